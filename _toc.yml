@@ -1,0 +1,10 @@
+format: jb-book
+root: book/intro
+parts:
+  - caption: Chapters
+    chapters:
+      - file: notebooks/01-requirements
+  - caption: Back matter
+    chapters:
+      - file: book/errata
+      - file: book/references

@@ -1,0 +1,69 @@
+"""The reproduction report: the paper's numbers beside ours.
+
+``python -m suspension reproduce`` prints a table; ``--json`` prints a list
+of rows ``{"table", "case", "quantity", "unit", "paper", "computed",
+"deviation", "window"}``. ``deviation`` is ``computed/paper - 1``.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Callable
+
+from . import paper
+from .requirements import WINDOWS, requirements_for
+from .road import table_ii_road, table_iii_road
+
+Row = dict[str, object]
+
+
+def _rows(table: str, case: int, road, published: dict[str, float]) -> list[Row]:
+    rows: list[Row] = []
+    for window in WINDOWS:
+        req = requirements_for(road, window).as_dict()
+        for quantity, value in published.items():
+            if quantity not in paper.UNITS:
+                continue
+            unit, scale = paper.UNITS[quantity]
+            computed = req[quantity] * scale
+            rows.append({"table": table, "case": case, "quantity": quantity, "unit": unit,
+                         "paper": value, "computed": round(computed, 6),
+                         "deviation": round(computed / value - 1.0, 6), "window": window})
+    return rows
+
+
+def requirements_rows() -> list[Row]:
+    """Rows for Tables II and III (both windows)."""
+    rows = _rows("II", 1, table_ii_road(), paper.TABLE_II)
+    for case in (1, 2, 3):
+        rows += _rows("III", case, table_iii_road(case), paper.TABLE_III[case])
+    return rows
+
+
+SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows]
+"""Row producers; later chapters append theirs."""
+
+
+def report() -> list[Row]:
+    """Every row of the reproduction report."""
+    rows: list[Row] = []
+    for section in SECTIONS:
+        rows += section()
+    return rows
+
+
+def format_table(rows: list[Row]) -> str:
+    """Rows as an aligned text table."""
+    head = f"{'table':<6}{'case':>4}  {'quantity':<22}{'unit':<6}{'paper':>10}{'ours':>12}{'dev':>9}  window"
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        paper_v = "—" if r["paper"] is None else f"{r['paper']:.4g}"
+        dev = "" if r.get("deviation") is None else f"{100 * r['deviation']:+.1f}%"
+        lines.append(f"{r['table']:<6}{r['case']:>4}  {r['quantity']:<22}{r['unit']:<6}{paper_v:>10}"
+                     f"{r['computed']:>12.4g}{dev:>9}  {r.get('window', '')}")
+    return "\n".join(lines)
+
+
+def main(as_json: bool = False) -> str:
+    rows = report()
+    return json.dumps(rows, indent=1) if as_json else format_table(rows)
