@@ -3,7 +3,7 @@ title: "Electromagnetic Active Suspensions — an interactive handbook"
 author: "The handbook authors"
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, node_modules, _vendor, "**.ipynb_checkpoints", README.md, tests, bench]
+exclude_patterns: [_build, .venv, node_modules, _vendor, book/static, "**.ipynb_checkpoints", README.md, tests, bench]
 
 execute:
   execute_notebooks: cache
@@ -24,6 +24,7 @@ repository:
   branch: main
 
 html:
+  favicon: book/static/favicon.svg
   use_repository_button: true
   use_issues_button: true
   use_edit_page_button: false
@@ -48,10 +49,11 @@ sphinx:
     math_numfig: true
     math_eqref_format: "({number})"
     # Served from the site itself (see `make vendor`); never from a CDN.
-    html_static_path: ["_vendor"]
+    html_static_path: ["_vendor", "book/static"]
     mathjax_path: mathjax/tex-chtml.js
     nb_ipywidgets_js:
       widgets/require.js: {}
+      widgets/config.js: {}
       widgets/embed-amd.js:
         data-jupyter-widgets-cdn: "/"
         crossorigin: anonymous
