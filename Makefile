@@ -16,6 +16,7 @@ help:
 	@echo "make test    run every test: package, notebooks (nbval), book build with warnings as errors"
 	@echo "make lab     open the chapters in JupyterLab"
 	@echo "make reproduce  print the paper's numbers beside ours"
+	@echo "make bench   print the benchmark figures (no pass/fail)"
 
 $(STAMP): requirements.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -59,6 +60,9 @@ lab: setup
 
 reproduce: setup
 	$(PY) -m suspension reproduce
+
+bench: setup
+	@for f in bench/*.py; do echo "== $$f"; $(PY) $$f; done
 
 clean:
 	rm -rf _build

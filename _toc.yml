@@ -4,6 +4,7 @@ parts:
   - caption: Chapters
     chapters:
       - file: notebooks/01-requirements
+      - file: notebooks/02-magnetic-design
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -58,3 +58,19 @@ TABLE_VI = {
     "phases": 2,
 }
 """Table VI: the prototype."""
+
+TABLE_V = {
+    "radial": {"diameter": 100.0, "air_gap": 11.0, "flux_density_pole": 0.47, "flux_density_armature": 0.29,
+               "one_pole_flux": 3.04, "fixed_mass_per_coil": 0.95, "moving_mass_per_pole": 0.9,
+               "ampere_turns": 1025.0, "force_per_pole": 88.0},
+    "axial": {"diameter": 100.0, "air_gap": 13.0, "flux_density_pole": 0.68, "flux_density_armature": 0.41,
+              "one_pole_flux": 4.15, "fixed_mass_per_coil": 0.85, "moving_mass_per_pole": 1.25,
+              "ampere_turns": 1226.0, "force_per_pole": 148.0},
+}
+"""Table V (finite-element analysis, 100 mm actuator): mm, T, mWb, kg, A·turns, N."""
+
+EQ25 = {"supply_voltage": 50.0, "band": 0.5, "inductance": 5e-3, "switching_frequency": 5000.0}
+"""Section IV-A: U = 50 V, Δi = 0.5 A, L = 5 mH give at most 5 kHz."""
+
+EXPERIMENT = {"drum_frequency": 3.28, "drum_amplitude": 8e-3, "equivalent_damping": 1350.0}
+"""Section V: the drum input (Hz, m) and the generator-mode damping (N·s/m)."""

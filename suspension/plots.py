@@ -145,3 +145,17 @@ def envelope_frame(window: str = "start-up") -> pd.DataFrame:
     ]
     df = pd.DataFrame(rows, columns=["quantity", "unit", "Table IV", "worst Table III run", "set by case"])
     return df.set_index("quantity").round(3)
+
+
+def windows_frame(road: Road, published: dict[str, float] | None = None) -> pd.DataFrame:
+    """Requirements of ``road`` in the start-up and steady-state windows side by side."""
+    from .requirements import requirements_for
+
+    parts = []
+    for w in WINDOWS:
+        f = requirements_frame(requirements_for(road, w), published)
+        keep = [c for c in ("ours", "deviation %") if c in f.columns]
+        parts.append(f[keep].rename(columns={c: f"{c} ({w})" for c in keep}))
+    first = requirements_frame(requirements_for(road, WINDOWS[0]), published)
+    cols = ["unit"] + (["paper"] if published is not None else [])
+    return pd.concat([first[cols], *parts], axis=1)

@@ -40,7 +40,14 @@ def requirements_rows() -> list[Row]:
     return rows
 
 
-SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows]
+def magnetic_rows() -> list[Row]:
+    """Rows for Table V (FEA of the converged mesh)."""
+    from .actuator_fea import table_v_rows
+
+    return table_v_rows()
+
+
+SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows]
 """Row producers; later chapters append theirs."""
 
 

@@ -1,0 +1,269 @@
+"""Magnetic-circuit sizing of the tubular axial-magnet actuator, eqs (9)–(23) of the paper.
+
+Geometry (Fig. 9): a stack of axially magnetized NdFeB cylinders (diameter ``d1``,
+length ``h_m``) with opposing polarity, separated by steel pole pieces (length ``h_p``);
+a slotless laminated armature tube (bore ``d2``, outer diameter ``d3``, wall ``l_a``);
+the coils fill the air gap between ``d1`` and ``d2``. All lengths in metres, flux
+densities in tesla, currents in amperes.
+
+Readings the book takes where the paper is ambiguous:
+
+* eq. (13) is printed ``2V_p ≈ V_m`` but the text and eq. (14) need ``2V_g ≈ V_m``:
+  the *gap* volume under a pole is half the magnet volume;
+* "the magnet height was calculated from (12)": (12) gives the pole height
+  ``h_p = d1/4``; the magnet height follows from the chosen ratio ``h_m = 2h_p`` of (15);
+* each pole is fed by the two magnets on either side, so the flux per pole is
+  twice the flux of eq. (9) — which is what Table V reports (4.15 mWb ≈ 2 × 2.1 mWb);
+* eq. (21)'s ``B_g`` is taken as the peak of the fundamental of the radial flux
+  density at the coils; with two phases in quadrature (Section IV-B) a pole pitch then
+  produces ``F = N I π d_m B_g`` whatever the position.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+
+from ._validate import non_negative, positive
+from .magnets import MagnetGrade, grade
+
+COPPER_RESISTIVITY_20C = 1.724e-8
+"""Annealed copper at 20 °C, Ω·m (IEC 60028)."""
+COPPER_TEMPERATURE_COEFFICIENT = 3.93e-3
+"""1/K."""
+COPPER_DENSITY = 8960.0
+STEEL_DENSITY = 7850.0
+LAMINATION_DENSITY = 7650.0
+
+
+def copper_resistivity(temperature: float) -> float:
+    """``ρ_Cu(T) = ρ20 (1 + α (T - 20))``, Ω·m; ``temperature`` in °C."""
+    T = float(temperature)
+    if not math.isfinite(T) or T < -200:
+        raise ValueError(f"temperature must be a finite temperature above -200 °C, got {temperature!r}")
+    return COPPER_RESISTIVITY_20C * (1.0 + COPPER_TEMPERATURE_COEFFICIENT * (T - 20.0))
+
+
+def magnet_flux(magnet_flux_density: float, d1: float) -> float:
+    """Eq. (9): flux through one magnet face, ``Φ = B_m π d1²/4``, Wb."""
+    return positive("magnet_flux_density", magnet_flux_density) * math.pi * positive("d1", d1) ** 2 / 4.0
+
+
+def pole_wall_flux_density(magnet_flux_density: float, d1: float, hp: float) -> float:
+    """Eq. (10): ``B_1 = Φ/(π h_p d1) = B_m d1/(4 h_p)``, T."""
+    return positive("magnet_flux_density", magnet_flux_density) * positive("d1", d1) / (4.0 * positive("hp", hp))
+
+
+def pole_height(d1: float) -> float:
+    """Eq. (12): ``h_p = d1/4`` (equal flux density in magnet face and pole wall), m."""
+    return positive("d1", d1) / 4.0
+
+
+def bore_diameter(d1: float, hm: float, hp: float) -> float:
+    """Eq. (14): ``d2 = d1 √(h_m/(2h_p) + 1)`` from the volume rule ``2V_g = V_m``, m."""
+    return positive("d1", d1) * math.sqrt(positive("hm", hm) / (2.0 * positive("hp", hp)) + 1.0)
+
+
+def armature_thickness(magnet_flux_density: float, armature_flux_density: float, d1: float, d2: float) -> float:
+    """Eq. (17): ``l_a = B_m d1² / (4 B_a d2)``, m."""
+    d1, d2 = positive("d1", d1), positive("d2", d2)
+    if d1 >= d2:
+        raise ValueError(f"d1 must be smaller than d2 (got d1={d1}, d2={d2})")
+    return positive("magnet_flux_density", magnet_flux_density) * d1 ** 2 / (
+        4.0 * positive("armature_flux_density", armature_flux_density) * d2)
+
+
+def magnet_diameter(d3: float, magnet_flux_density: float, armature_flux_density: float,
+                    magnet_to_pole: float = 2.0) -> float:
+    """Eq. (20) (general ``h_m/h_p``): magnet diameter ``d1`` for an outer diameter ``d3``, m.
+
+    Solves system (19): ``d3 = d2 + 2 l_a``, ``d2 = s d1``, ``l_a = B_m d1/(4 B_a s)`` with
+    ``s = √(h_m/(2h_p) + 1)``; for ``h_m = 2h_p`` this is ``d1 = d3 / (√2 (1 + B_m/(4B_a)))``.
+    """
+    s = math.sqrt(positive("magnet_to_pole", magnet_to_pole) / 2.0 + 1.0)
+    ratio = positive("magnet_flux_density", magnet_flux_density) / positive("armature_flux_density", armature_flux_density)
+    return positive("d3", d3) / (s + ratio / (2.0 * s))
+
+
+def winding_pair_force(ampere_turns: float, mean_diameter: float, gap_flux_density: float) -> float:
+    """Eq. (21) for a pole with its two quadrature windings: ``F_2W = N I π d_m B_g``, N.
+
+    ``ampere_turns`` is the peak ampere-turns of one coil, A; ``mean_diameter`` the mean
+    turn diameter, m; ``gap_flux_density`` the peak radial flux density at the coils, T.
+    """
+    return (non_negative("ampere_turns", ampere_turns) * math.pi * positive("mean_diameter", mean_diameter)
+            * positive("gap_flux_density", gap_flux_density))
+
+
+def poles_needed(force: float, force_per_pole: float) -> int:
+    """Eq. (22): the smallest ``n_W/2`` with ``n_W/2 ≥ F_A / F_2W``."""
+    return max(1, math.ceil(positive("force", force) / positive("force_per_pole", force_per_pole) - 1e-12))
+
+
+def force_constant(turns: int, mean_diameter: float, poles: int, gap_flux_density: float) -> float:
+    """Eq. (23): ``KΦ = L_cu n_W B_g`` with ``L_cu = N π d_m`` and ``n_W/2`` poles, N/A.
+
+    With two phases in quadrature the actuator force is ``F = KΦ I`` for a phase
+    current amplitude ``I``; each phase's back-EMF amplitude is ``KΦ v``.
+    """
+    return (positive("turns", turns) * math.pi * positive("mean_diameter", mean_diameter) * positive("poles", poles)
+            * positive("gap_flux_density", gap_flux_density))
+
+
+@dataclass(frozen=True)
+class ActuatorDesign:
+    """A sized tubular actuator (SI units: m, kg, T, A, Ω, N/A)."""
+
+    d1: float
+    d2: float
+    d3: float
+    hp: float
+    hm: float
+    armature_wall: float
+    air_gap: float
+    pole_pitch: float
+    flux_per_magnet: float
+    flux_per_pole: float
+    coil_radial: float
+    coil_axial: float
+    mean_turn_diameter: float
+    ampere_turns: float
+    force_per_pole: float
+    poles: int
+    coils: int
+    phases: int
+    turns: int
+    rated_current: float
+    current_density: float
+    force_constant: float
+    phase_resistance: float
+    fixed_length: float
+    moving_length: float
+    moving_mass: float
+    fixed_mass: float
+    copper_mass: float
+    magnet: str
+    rated_force: float
+    stroke: float
+    peak_speed: float
+    supply_voltage: float
+
+    def voltage_at(self, speed: float, current: float) -> float:
+        """Phase voltage amplitude needed at a speed (m/s) and current amplitude (A): ``KΦ v + R I``, V."""
+        return self.force_constant * abs(speed) + self.phase_resistance * abs(current)
+
+
+def size_actuator(outer_diameter: float = 0.110, force: float = 1000.0, stroke: float = 0.180,
+                  peak_speed: float = 1.2, supply_voltage: float = 50.0,
+                  magnet: str | MagnetGrade = "N35", magnet_flux_density: float = 0.68,
+                  armature_flux_density: float = 1.36, gap_flux_density: float = 0.50,
+                  magnet_to_pole: float = 2.0, clearance: float = 0.001, fill_factor: float = 0.6,
+                  current_density: float = 6.0e6, temperature: float = 75.0, end_length: float = 0.028,
+                  turns: int | None = None) -> ActuatorDesign:
+    """Size the whole actuator from a force, stroke and outer diameter (Table IV → Table VI).
+
+    Parameters
+    ----------
+    outer_diameter : float
+        ``d3``, m.
+    force : float
+        Steady (RMS) force to produce with the coils at ``current_density``, N.
+    stroke : float
+        Mechanical stroke, m: every pole stays under coils over it.
+    peak_speed : float
+        Relative speed at which the rated force must still be produced, m/s.
+    supply_voltage : float
+        DC bus of each H-bridge, V: ``KΦ v + R I ≤ U`` fixes the turns per coil.
+    magnet : str or MagnetGrade
+        Grade (for its density and as a label; the working flux density is ``magnet_flux_density``).
+    magnet_flux_density, armature_flux_density : float
+        ``B_m`` and ``B_a`` of eqs (9)–(20), T.
+    gap_flux_density : float
+        ``B_g`` of eqs (21)–(23), T (the FEA computes it; 0.50 T reproduces Table V's 148 N at 1226 At).
+    magnet_to_pole : float
+        ``h_m/h_p`` (2 in the paper).
+    clearance : float
+        Mechanical gap between magnets and coils, m.
+    fill_factor : float
+        Copper area over coil window area, 0–1.
+    current_density : float
+        Allowed RMS current density in the copper, A/m² (set by the cooling).
+    temperature : float
+        Winding temperature for the resistance, °C.
+    end_length : float
+        Axial length added at each end of the fixed part (caps, bearings), m.
+    turns : int, optional
+        Turns per coil; by default the largest that meets the voltage condition.
+    """
+    m = grade(magnet) if isinstance(magnet, str) else magnet
+    d3 = positive("outer_diameter", outer_diameter)
+    force = positive("force", force)
+    stroke = non_negative("stroke", stroke)
+    peak_speed = non_negative("peak_speed", peak_speed)
+    U = positive("supply_voltage", supply_voltage)
+    kf = positive("fill_factor", fill_factor)
+    if kf > 1:
+        raise ValueError(f"fill_factor must be at most 1, got {fill_factor!r}")
+    J = positive("current_density", current_density)
+    c = non_negative("clearance", clearance)
+    bm, ba = positive("magnet_flux_density", magnet_flux_density), positive("armature_flux_density", armature_flux_density)
+
+    d1 = magnet_diameter(d3, bm, ba, magnet_to_pole)
+    hp = pole_height(d1)
+    hm = magnet_to_pole * hp
+    d2 = bore_diameter(d1, hm, hp)
+    la = armature_thickness(bm, ba, d1, d2)
+    gap = (d2 - d1) / 2.0
+    coil_radial = gap - c
+    if coil_radial <= 0:
+        raise ValueError(f"clearance ({c} m) leaves no room for the coils in a {gap:.4f} m gap")
+    tau = hm + hp
+    coil_axial = tau / 2.0  # two phases: two coils per pole pitch
+    window = coil_radial * coil_axial
+    dm = d1 + 2 * c + coil_radial
+    NI = J * kf * window
+    f_pole = winding_pair_force(NI, dm, gap_flux_density)
+    poles = poles_needed(force, f_pole)
+    coils = math.ceil((poles * tau + stroke) / coil_axial - 1e-9)
+    coils += coils % 2  # equal numbers per phase
+    rho = copper_resistivity(temperature)
+    coils_per_phase = coils // 2
+    k1 = force_constant(1, dm, poles, gap_flux_density)                 # N/A per turn
+    r1 = rho * coils_per_phase * math.pi * dm / (kf * window)           # Ω per turn²
+    if turns is None:
+        # N (k1 v + r1 F / k1) <= U
+        turns = max(1, math.floor(U / (k1 * peak_speed + r1 * force / k1)))
+    turns = int(positive("turns", turns))
+    kphi = k1 * turns
+    R = r1 * turns ** 2
+    current = force / kphi
+    moving_length = poles * tau  # n poles and n magnets, alternating
+    magnets_mass = poles * math.pi / 4 * d1 ** 2 * hm * m.density
+    poles_mass = poles * math.pi / 4 * d1 ** 2 * hp * STEEL_DENSITY
+    arm_length = coils * coil_axial
+    copper = kf * window * math.pi * dm * coils * COPPER_DENSITY
+    armature = math.pi / 4 * (d3 ** 2 - d2 ** 2) * arm_length * LAMINATION_DENSITY
+    return ActuatorDesign(
+        d1=d1, d2=d2, d3=d3, hp=hp, hm=hm, armature_wall=la, air_gap=gap, pole_pitch=tau,
+        flux_per_magnet=magnet_flux(bm, d1), flux_per_pole=2 * magnet_flux(bm, d1),
+        coil_radial=coil_radial, coil_axial=coil_axial, mean_turn_diameter=dm, ampere_turns=NI,
+        force_per_pole=f_pole, poles=poles, coils=coils, phases=2, turns=turns, rated_current=current,
+        current_density=turns * current / (kf * window), force_constant=kphi, phase_resistance=R,
+        fixed_length=arm_length + 2 * end_length, moving_length=moving_length,
+        moving_mass=magnets_mass + poles_mass, fixed_mass=armature + copper, copper_mass=copper,
+        magnet=m.name, rated_force=force, stroke=stroke, peak_speed=peak_speed, supply_voltage=U)
+
+
+TABLE_V_CURRENT_DENSITY = 7.2e6
+"""A/m²: with a 0.6 fill factor this gives Table V's 1226 At per coil in the 100 mm design."""
+
+
+def table_v_design(magnet_flux_density: float = 0.68, armature_flux_density: float = 1.36) -> ActuatorDesign:
+    """The 100 mm axial-magnet design of Table V (one pole pitch is what the FEA models)."""
+    return size_actuator(outer_diameter=0.100, magnet_flux_density=magnet_flux_density,
+                         armature_flux_density=armature_flux_density, current_density=TABLE_V_CURRENT_DENSITY)
+
+
+def prototype() -> ActuatorDesign:
+    """The Table VI prototype re-sized from Table IV: 110 mm, 1000 N, 180 mm stroke, 1.2 m/s, 50 V."""
+    return size_actuator()
