@@ -5,6 +5,7 @@ parts:
     chapters:
       - file: notebooks/01-requirements
       - file: notebooks/02-magnetic-design
+      - file: notebooks/03-converter
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -148,3 +148,17 @@ def custom_model(outer_diameter: float = 0.100, air_gap: float | None = None, ma
     hp = d1 / 4
     return PolePitchModel("axial", d1=d1, d2=d.d2, d3=d.d3, hp=hp, hm=2 * hp, magnet=magnet,
                           magnet_temperature=temperature, ampere_turns_a=ampere_turns)
+
+
+def prototype_force_curve(currents: np.ndarray, design: ActuatorDesign | None = None, h: float = COARSE_H) -> np.ndarray:
+    """FEA force of the whole prototype (N) for phase-current amplitudes ``currents`` (A).
+
+    One pole pitch of the sized prototype is solved with ``N·I`` in the coil centred on the pole
+    (the quadrature coil then carries none: the position where commutation puts all of ``I`` in
+    one phase), and the force is multiplied by the number of poles.
+    """
+    from .sizing import prototype
+
+    d = prototype() if design is None else design
+    model = table_v_model("axial", design=d)
+    return d.poles * force_vs_current(model, d.turns * np.atleast_1d(np.asarray(currents, dtype=float)), h)

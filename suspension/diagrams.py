@@ -162,3 +162,36 @@ def quarter_car_diagram(kind: str = "electromagnetic", ax: plt.Axes | None = Non
     names = {"passive": "passive", "hydraulic": "Fig. 3: hydraulic active", "electromagnetic": "Fig. 4: electromagnetic"}
     ax.set_title(names[kind], fontsize=9)
     return ax
+
+
+def converter_schematic():
+    """Fig. 14 redrawn: a DC supply feeding two IGBT full bridges; each bridge drives one actuator
+    phase in series with its current-limiting inductor (``L1 = L2 = 5 mH`` with the phase's own).
+
+    Returns a :class:`schemdraw.Drawing` (it renders itself as SVG in a notebook).
+    """
+    import schemdraw
+    import schemdraw.elements as elm
+
+    schemdraw.use("matplotlib")
+    d = schemdraw.Drawing(show=False)
+    d.config(unit=2.0, fontsize=9)
+    ytop, ybot, ymid = 3.2, 0.0, 1.6
+    d.add(elm.SourceV().at((0, ybot)).to((0, ytop)).label("U", loc="left"))
+    d.add(elm.Line().at((0, ytop)).to((14.5, ytop)))
+    d.add(elm.Line().at((0, ybot)).to((14.5, ybot)))
+    names = iter(["T1", "T2", "T3", "T4", "T5", "T6", "T7", "T8"])
+    for bridge, (xa, xb) in enumerate(((2.5, 7.0), (9.0, 13.5))):
+        for x in (xa, xb):
+            q1 = d.add(elm.IgbtN().right().anchor("collector").at((x, ytop)).label(next(names), loc="right"))
+            d.add(elm.Line().at(q1.emitter).to((x, ymid)))
+            q2 = d.add(elm.IgbtN().right().anchor("collector").at((x, ymid - 0.15)).label(next(names), loc="right"))
+            d.add(elm.Line().at((x, ymid)).to(q2.collector))
+            d.add(elm.Line().at(q2.emitter).to((x, ybot)))
+            for y in (ytop, ymid, ybot):
+                d.add(elm.Dot().at((x, y)))
+        phase = "A" if bridge == 0 else "B"
+        mid = ((xa + xb) / 2, ymid)
+        d.add(elm.Inductor2().right().at((xa, ymid)).to(mid).label(f"L{bridge + 1}", loc="bottom"))
+        d.add(elm.Inductor().right().at(mid).to((xb, ymid)).label(f"phase {phase}", loc="bottom"))
+    return d

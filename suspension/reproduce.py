@@ -47,7 +47,19 @@ def magnetic_rows() -> list[Row]:
     return table_v_rows()
 
 
-SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows]
+def converter_rows() -> list[Row]:
+    """Eq. (25): the largest device switching frequency of the event-driven simulation at the paper's values."""
+    from .converter import HysteresisBridge, TwoPhaseActuator, simulate_drive
+
+    p = paper.EQ25
+    act = TwoPhaseActuator.from_design(inductance=p["inductance"])
+    r = simulate_drive(act, HysteresisBridge(p["supply_voltage"], p["band"]), force_reference=0.0, speed=0.0, duration=0.01)
+    f = r.max_device_frequency
+    return [{"table": "eq25", "case": 1, "quantity": "switching_frequency", "unit": "Hz", "paper": p["switching_frequency"],
+             "computed": round(f, 3), "deviation": round(f / p["switching_frequency"] - 1, 6), "window": "event-driven"}]
+
+
+SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows, converter_rows]
 """Row producers; later chapters append theirs."""
 
 
