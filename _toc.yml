@@ -6,6 +6,7 @@ parts:
       - file: notebooks/01-requirements
       - file: notebooks/02-magnetic-design
       - file: notebooks/03-converter
+      - file: notebooks/04-experiments
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -327,3 +327,11 @@ def compare_with_ideal(loop: LoopResult, ideal) -> dict[str, float]:
             "rms_body_acc_drive": rms(loop.a_s), "rms_body_acc_ideal": rms(ideal["a_s"]),
             "stroke_drive_mm": 1e3 * float(np.ptp(loop.deflection)), "stroke_ideal_mm": 1e3 * float(np.ptp(ideal["deflection"])),
             "max_device_frequency_Hz": fmax, **{f"{k}_J": v for k, v in loop.energy().items()}}
+
+
+def compare_on_roads(roads: dict[str, Road], duration: float = 1.5, **loop_kwargs) -> dict[str, dict[str, float]]:
+    """:func:`compare_with_ideal` on each road, from rest over ``duration`` s (the paper's window)."""
+    from .requirements import paper_run
+
+    return {name: compare_with_ideal(simulate_loop(road=rd, duration=duration, **loop_kwargs),
+                                     paper_run(rd, "start-up", duration=duration)) for name, rd in roads.items()}

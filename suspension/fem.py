@@ -108,6 +108,7 @@ class PolePitchModel:
     outer_air: float = 0.015
     armature_steel: SteelCurve = LAMINATION
     pole_steel: SteelCurve = SOLID_STEEL
+    magnets: bool = True
 
     def __post_init__(self) -> None:
         choice("configuration", self.configuration, ("axial", "radial"))
@@ -314,6 +315,14 @@ class Solution(AxisymmetricField):
         a = self.potential_at(np.full_like(z, rr), z)
         return float(2 * np.pi * rr * (a.max() - a.min()))
 
+    def coil_a_linkage_per_turn(self) -> float:
+        """Mean flux linkage of one turn of coil A, ``mean over the coil of 2π r A``, Wb."""
+        mask = self._region_field((self.regions == COIL_A).astype(float))
+        r = np.asarray(self.basis.global_coordinates())[0]
+        a = np.asarray(self.basis.interpolate(self.A))
+        area = np.sum(mask * self.basis.dx)
+        return float(np.sum(mask * 2 * np.pi * r * a * self.basis.dx) / area)
+
     def mean_radial_flux_density(self, radius: float) -> float:
         """Mean of ``|B_r|`` over one pitch at ``radius``, T."""
         z, br = self.gap_profile(radius)
@@ -343,7 +352,7 @@ def solve(model: PolePitchModel, h: float = 0.002, tol: float = 1e-8, max_iter: 
     regions = _regions(model, mesh)
     b0 = basis.with_element(ElementTriP0())
     mag = grade(model.magnet)
-    br_mag = mag.remanence_at(model.magnet_temperature)
+    br_mag = mag.remanence_at(model.magnet_temperature) if model.magnets else 0.0
     nu_mag = 1.0 / (MU0 * mag.recoil_permeability)
 
     nu_lin = np.full(regions.shape, NU0)

@@ -189,3 +189,14 @@ def max_safe_temperature(magnet: MagnetGrade | str, permeance_coefficient: float
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if safe(mid) else (lo, mid)
     return lo
+
+
+def catalogue_frame(names: list[str] | None = None):
+    """The catalogue (or some grades) as a table in datasheet units (T, kA/m, °C, %/K)."""
+    import pandas as pd
+
+    cat = catalogue()
+    rows = [{"grade": g.name, "material": g.material, "Br (T)": g.remanence, "HcB (kA/m)": g.coercivity_b / 1e3,
+             "HcJ (kA/m)": g.coercivity_j / 1e3, "T_max (°C)": g.max_temperature, "α Br (%/K)": 100 * g.alpha_br,
+             "β HcJ (%/K)": 100 * g.beta_hcj} for g in (cat.values() if names is None else [grade(n) for n in names])]
+    return pd.DataFrame(rows).set_index("grade")

@@ -59,7 +59,22 @@ def converter_rows() -> list[Row]:
              "computed": round(f, 3), "deviation": round(f / p["switching_frequency"] - 1, 6), "window": "event-driven"}]
 
 
-SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows, converter_rows]
+def experiment_rows() -> list[Row]:
+    """Section V: equivalent damping of the generator mode with the chosen load resistance (nearest E12)."""
+    from .converter import TwoPhaseActuator
+    from .workbench import generator_damping, load_for_damping, nearest_preferred
+
+    act = TwoPhaseActuator.from_design()
+    target = paper.EXPERIMENT["equivalent_damping"]
+    RL = nearest_preferred(load_for_damping(act.force_constant, act.resistance, target))
+    c = generator_damping(act.force_constant, act.resistance, RL)
+    return [{"table": "experiment", "case": 1, "quantity": "equivalent_damping", "unit": "N s/m", "paper": target,
+             "computed": round(c, 3), "deviation": round(c / target - 1, 6), "window": "generator"},
+            {"table": "experiment", "case": 1, "quantity": "load_resistance", "unit": "ohm", "paper": None,
+             "computed": RL, "deviation": None, "window": "generator"}]
+
+
+SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows, converter_rows, experiment_rows]
 """Row producers; later chapters append theirs."""
 
 

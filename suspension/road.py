@@ -118,3 +118,32 @@ def table_iii_road(case: int) -> SumOfSines:
     if case not in TABLE_III_CASES:
         raise ValueError(f"case must be 1, 2 or 3, got {case!r}")
     return SumOfSines.of(*TABLE_III_CASES[case])
+
+
+DRUM_HARMONICS = ((2, 0.12), (3, 0.05), (4, 0.02), (5, 0.015))
+"""Harmonics of the drum profile, (order, amplitude relative to the fundamental).
+
+The paper's Fig. 17 (the measured spectrum of the drum) is not reproduced in its text; it
+shows an almost sinusoidal input with "some frequency components" besides 3.28 Hz. These
+values are our assumption of a typical cam-like drum profile; a lab with its own profile
+should build the road from its measured spectrum (:func:`suspension.spectrum.amplitude_spectrum`).
+"""
+
+
+def drum_road(frequency: float = 3.28, amplitude: float = 0.008,
+              harmonics: tuple[tuple[int, float], ...] = DRUM_HARMONICS) -> SumOfSines:
+    """The workbench drum of Section V: ``amplitude`` (m) at ``frequency`` (Hz) plus harmonics.
+
+    ``harmonics`` holds ``(order, relative amplitude)`` pairs; phases alternate 0 and π/2 so that
+    the profile is not symmetric (a drum bump rises faster than it falls).
+    """
+    from ._validate import positive
+
+    f = positive("frequency", frequency)
+    a = non_negative("amplitude", amplitude)
+    comps = [Sine(a, f)]
+    for k, (order, rel) in enumerate(harmonics):
+        if int(order) < 2:
+            raise ValueError(f"harmonic orders must be integers >= 2, got {order!r}")
+        comps.append(Sine(a * non_negative("relative amplitude", rel), f * int(order), (k % 2) * math.pi / 2))
+    return SumOfSines(tuple(comps))

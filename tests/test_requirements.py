@@ -115,11 +115,17 @@ def test_reproduce_cli_json():
     assert all(keys <= set(r) for r in rows)
     tables = {(r["table"], r["case"], r["window"]) for r in rows}
     assert ("II", 1, "start-up") in tables and ("III", 3, "steady-state") in tables
-    quantities = {r["quantity"] for r in rows if r["table"] in ("II", "III")}
+    quantities = {r["quantity"] for r in rows if r["table"] in ("II", "III")}  # noqa: F841
     assert quantities == {"max_stroke", "max_velocity", "peak_force", "rms_force", "peak_power", "rms_power"}
     for r in rows:
-        assert math.isfinite(r["computed"]) and r["paper"] > 0
-        assert r["deviation"] == pytest.approx(r["computed"] / r["paper"] - 1, abs=1e-5)
+        assert math.isfinite(r["computed"])
+        if r["paper"] is not None:  # rows such as the chosen load resistance have no paper value
+            assert r["paper"] > 0
+            assert r["deviation"] == pytest.approx(r["computed"] / r["paper"] - 1, abs=1e-5)
+    by_key = {(r["table"], r["case"], r["quantity"]): r for r in rows}
+    assert ("V", 1, "force_per_pole") in by_key and ("V", 2, "one_pole_flux") in by_key
+    assert by_key[("eq25", 1, "switching_frequency")]["computed"] == pytest.approx(5000, rel=0.05)
+    assert by_key[("experiment", 1, "equivalent_damping")]["computed"] == pytest.approx(1350, rel=0.05)
 
 
 def test_reproduce_cli_text():
