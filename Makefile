@@ -9,12 +9,13 @@ STAMP   := $(VENV)/.requirements-installed
 VENDOR  := _vendor/.installed
 HTML    := _build/html/index.html
 
-.PHONY: book test test-package test-notebooks test-book lab app reproduce bench clean help
+.PHONY: book test test-package test-notebooks test-book test-browser lab app reproduce bench clean help
 
 help:
 	@echo "make book    build the handbook (sets up .venv and assets first) and print where to open it"
 	@echo "make test    run every test: package, notebooks (nbval), book build with warnings as errors"
 	@echo "make lab     open the chapters in JupyterLab"
+	@echo "make app     serve the chapters live with Voilà on http://127.0.0.1:8866"
 	@echo "make reproduce  print the paper's numbers beside ours"
 	@echo "make bench   print the benchmark figures (no pass/fail)"
 
@@ -37,7 +38,10 @@ $(VENDOR): package.json package-lock.json
 
 setup: $(STAMP) $(VENDOR)
 
+# _build/html is rebuilt from scratch (Sphinx does not overwrite changed static files);
+# executed notebooks stay cached in _build/.jupyter_cache.
 book: setup
+	rm -rf _build/html
 	$(BIN)/jupyter-book build . -W -n --keep-going
 	@echo
 	@echo "The book is built: open file://$(CURDIR)/$(HTML)"
@@ -45,18 +49,25 @@ book: setup
 	-@if [ -n "$$DISPLAY" ]; then $(PY) -m webbrowser -t "file://$(CURDIR)/$(HTML)" >/dev/null 2>&1; fi
 
 test-package: setup
-	$(PY) -m pytest tests -q
+	$(PY) -m pytest tests -q --ignore=tests/browser
 
 test-notebooks: setup
 	MPLBACKEND=Agg $(PY) -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider notebooks -q
 
-test-book: setup
+test-# _build/html is rebuilt from scratch (Sphinx does not overwrite changed static files);
+# executed notebooks stay cached in _build/.jupyter_cache.
+book: setup
+	rm -rf _build/html
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
 test: test-package test-notebooks test-book
 
 lab: setup
 	$(BIN)/jupyter lab notebooks
+
+# The live teaching app: every chapter's interactive views with a live kernel, on this machine only
+app: setup
+	MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/voila notebooks --no-browser --port=8866 --Voila.ip=127.0.0.1
 
 reproduce: setup
 	$(PY) -m suspension reproduce

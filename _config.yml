@@ -3,7 +3,7 @@ title: "Electromagnetic Active Suspensions — an interactive handbook"
 author: "The handbook authors"
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, node_modules, _vendor, book/static, "**.ipynb_checkpoints", README.md, tests, bench]
+exclude_patterns: [_build, .venv, node_modules, _vendor, book/static, book/_ext, "**.ipynb_checkpoints", README.md, tests, bench]
 
 execute:
   execute_notebooks: cache
@@ -40,6 +40,8 @@ latex:
     targetname: handbook.tex
 
 sphinx:
+  local_extensions:
+    dedupe_scripts: book/_ext
   extra_extensions:
     - sphinx_exercise
     - sphinx_togglebutton
