@@ -100,7 +100,7 @@ def voila_url():
     exe = shutil.which("voila", path=str(Path(sys.executable).parent)) or "voila"
     proc = subprocess.Popen([exe, str(ROOT / "notebooks" / "01-requirements.ipynb"), "--no-browser", f"--port={port}",
                              "--Voila.ip=127.0.0.1", "--Voila.tornado_settings={'allow_origin': '*'}"],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env={**os.environ, "MPLBACKEND": "Agg"})
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env={**os.environ, "MPLBACKEND": "module://matplotlib_inline.backend_inline"})
     url = f"http://127.0.0.1:{port}"
     deadline = time.time() + 60
     while time.time() < deadline:
