@@ -8,16 +8,17 @@ PY      := $(BIN)/python
 STAMP   := $(VENV)/.requirements-installed
 VENDOR  := _vendor/.installed
 HTML    := _build/html/index.html
+JB      := $(BIN)/jupyter-book build . -W -n --keep-going
 
-.PHONY: book test test-package test-notebooks test-book test-browser lab app reproduce bench clean help
+.PHONY: help setup book test test-package test-notebooks test-book test-browser lab app reproduce bench clean
 
 help:
-	@echo "make book    build the handbook (sets up .venv and assets first) and print where to open it"
-	@echo "make test    run every test: package, notebooks (nbval), book build with warnings as errors"
-	@echo "make lab     open the chapters in JupyterLab"
-	@echo "make app     serve the chapters live with Voilà on http://127.0.0.1:8866"
+	@echo "make book       build the handbook (sets up .venv and assets first) and print where to open it"
+	@echo "make test       run every test: package, notebooks (nbval), book build with warnings as errors, browser"
+	@echo "make lab        open the chapters in JupyterLab"
+	@echo "make app        serve the chapters live with Voilà on http://127.0.0.1:8866"
 	@echo "make reproduce  print the paper's numbers beside ours"
-	@echo "make bench   print the benchmark figures (no pass/fail)"
+	@echo "make bench      print the benchmark figures (no pass/fail)"
 
 $(STAMP): requirements.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -39,10 +40,10 @@ $(VENDOR): package.json package-lock.json
 setup: $(STAMP) $(VENDOR)
 
 # _build/html is rebuilt from scratch (Sphinx does not overwrite changed static files);
-# executed notebooks stay cached in _build/.jupyter_cache.
+# executed notebooks stay cached in _build/.jupyter_cache, so a rebuild is fast.
 book: setup
 	rm -rf _build/html
-	$(BIN)/jupyter-book build . -W -n --keep-going
+	$(JB)
 	@echo
 	@echo "The book is built: open file://$(CURDIR)/$(HTML)"
 	@echo "(or serve it: $(PY) -m http.server -d _build/html 8000 --bind 127.0.0.1, then http://127.0.0.1:8000)"
@@ -54,13 +55,15 @@ test-package: setup
 test-notebooks: setup
 	MPLBACKEND=Agg $(PY) -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider notebooks -q
 
-test-# _build/html is rebuilt from scratch (Sphinx does not overwrite changed static files);
-# executed notebooks stay cached in _build/.jupyter_cache.
-book: setup
+test-book: setup
 	rm -rf _build/html
-	$(BIN)/jupyter-book build . -W -n --keep-going
+	$(JB)
 
-test: test-package test-notebooks test-book
+# Debian's chromium driven by Playwright (never a downloaded browser): every page offline, and Voilà live
+test-browser: setup
+	$(PY) -m pytest tests/browser -q
+
+test: test-package test-notebooks test-book test-browser
 
 lab: setup
 	$(BIN)/jupyter lab notebooks
@@ -76,4 +79,4 @@ bench: setup
 	@for f in bench/*.py; do echo "== $$f"; $(PY) $$f; done
 
 clean:
-	rm -rf _build
+	rm -rf _build _vendor

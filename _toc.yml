@@ -7,6 +7,7 @@ parts:
       - file: notebooks/02-magnetic-design
       - file: notebooks/03-converter
       - file: notebooks/04-experiments
+      - file: notebooks/05-comfort
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -170,3 +170,42 @@ def workbench_explorer() -> w.Widget:
         x.observe(draw, names="value")
     draw()
     return w.VBox([w.HBox([RL, f, a], layout=w.Layout(flex_flow="row wrap")), out])
+
+
+def ride_explorer() -> w.Widget:
+    """An ISO 8608 road driven at a speed: comfort (a_w, ISO 2631-1 reaction), road holding and requirements."""
+    from .comfort import comfort_reaction
+    from .quarter_car import TABLE_I
+    from .ride import ride_metrics, synthesize, _phasors
+    from .road import ISO8608_CLASSES, iso8608_road
+
+    cls = w.Dropdown(options=list(ISO8608_CLASSES)[:6], value="C", description="road class")
+    v = _slider(60, 10, 150, 5, "speed (km/h)")
+    C = _slider(3000, 0, 8000, 100, "C (N·s/m)")
+    b = _slider(1000, 0, 5000, 50, "b_s (N·s/m)")
+    out = w.Output()
+
+    def draw(*_):
+        def body():
+            road = iso8608_road(cls.value, v.value / 3.6)
+            rows = {}
+            fig, ax = plt.subplots(figsize=(8, 3))
+            for kind, p in (("passive", TABLE_I.with_(damping=b.value)),
+                            ("electromagnetic", TABLE_I.with_(damping=b.value, skyhook_gain=C.value))):
+                m = ride_metrics(p, kind, road)
+                rows[kind] = {**m, "reaction": comfort_reaction(m["a_w"])}
+                t, a = synthesize(road, _phasors(p, kind, road, ("a_s",))["a_s"])
+                sel = t <= 10
+                ax.plot(t[sel], a[sel], lw=0.6, label=kind)
+            ax.set_xlabel("t (s)")
+            ax.set_ylabel("body acceleration (m/s²)")
+            ax.legend(fontsize=8)
+            ax.grid(alpha=0.3)
+            plt.show()
+            display(pd.DataFrame(rows))
+        _guarded(out, body)
+
+    for x in (cls, v, C, b):
+        x.observe(draw, names="value")
+    draw()
+    return w.VBox([w.HBox([w.VBox([cls, v]), w.VBox([C, b])]), out])

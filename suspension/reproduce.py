@@ -74,7 +74,20 @@ def experiment_rows() -> list[Row]:
              "computed": RL, "deviation": None, "window": "generator"}]
 
 
-SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows, converter_rows, experiment_rows]
+def comfort_rows() -> list[Row]:
+    """Table III: reduced-comfort exposure time by our reading of ISO 2631 (1985), band by band."""
+    from .ride import table_iii_exposures
+
+    rows = []
+    for case, (_, e) in table_iii_exposures().items():
+        pub = paper.TABLE_III[case]["comfort_time_h"]
+        rows.append({"table": "III", "case": case, "quantity": "comfort_time", "unit": "h", "paper": round(pub, 5),
+                     "computed": round(e.hours, 6), "deviation": round(e.hours / pub - 1, 6),
+                     "window": "steady-state, ISO 2631" + (" (extrapolated)" if e.extrapolated else "")})
+    return rows
+
+
+SECTIONS: list[Callable[[], list[Row]]] = [requirements_rows, magnetic_rows, converter_rows, experiment_rows, comfort_rows]
 """Row producers; later chapters append theirs."""
 
 

@@ -97,6 +97,8 @@ def as_sum(road: Road) -> SumOfSines:
         return road
     if isinstance(road, Sine):
         return SumOfSines((road,))
+    if isinstance(road, RandomRoad):
+        return road.as_sines()
     raise ValueError(f"road must be a Sine or SumOfSines, got {type(road).__name__}")
 
 
@@ -147,3 +149,107 @@ def drum_road(frequency: float = 3.28, amplitude: float = 0.008,
             raise ValueError(f"harmonic orders must be integers >= 2, got {order!r}")
         comps.append(Sine(a * non_negative("relative amplitude", rel), f * int(order), (k % 2) * math.pi / 2))
     return SumOfSines(tuple(comps))
+
+
+# ---------------------------------------------------------------- ISO 8608 random roads
+
+ISO8608_CLASSES = {c: 16e-6 * 4 ** k for k, c in enumerate("ABCDEFGH")}
+"""ISO 8608 displacement PSD ``G_d(n0)`` at ``n0 = 0.1`` cycle/m (m³), geometric mean of each class."""
+ISO8608_N0 = 0.1
+
+
+def iso8608_psd(n: np.ndarray, road_class: str = "C", waviness: float = 2.0) -> np.ndarray:
+    """``G_d(n) = G_d(n0) (n/n0)^-w``, m³ (displacement PSD per cycle/m), ``n`` in cycles/m."""
+    if road_class not in ISO8608_CLASSES:
+        raise ValueError(f"road_class must be one of {', '.join(ISO8608_CLASSES)}, got {road_class!r}")
+    n = np.asarray(n, dtype=float)
+    if np.any(~np.isfinite(n)) or np.any(n <= 0):
+        raise ValueError("spatial frequencies n must be positive")
+    return ISO8608_CLASSES[road_class] * (n / ISO8608_N0) ** (-non_negative("waviness", waviness))
+
+
+@dataclass(frozen=True)
+class RandomRoad:
+    """An ISO 8608 profile as a sum of sines on a uniform spatial-frequency grid.
+
+    ``z(x) = Σ a_i sin(2π n_i x + φ_i)`` with ``n_i = i Δn``, ``a_i = √(2 G_d(n_i) Δn)`` and
+    random phases (fixed seed). Driven over at ``speed`` (m/s) it becomes the time input
+    ``z_r(t) = z(V t)``, with frequencies ``f_i = n_i V``; its period is ``1/(Δn V)``.
+    """
+
+    road_class: str
+    speed: float
+    n: np.ndarray
+    amplitude: np.ndarray
+    phase: np.ndarray
+
+    @property
+    def frequencies(self) -> np.ndarray:
+        """Temporal frequencies ``n V`` (Hz)."""
+        return self.n * self.speed
+
+    @property
+    def period(self) -> float:
+        """Time after which the input repeats, s."""
+        return 1.0 / ((self.n[1] - self.n[0]) * self.speed)
+
+    def as_sines(self) -> SumOfSines:
+        """The same road as a :class:`SumOfSines` (for the exact response functions)."""
+        return SumOfSines(tuple(Sine(float(a), float(f), float(p)) for a, f, p in zip(self.amplitude, self.frequencies, self.phase)))
+
+    def profile(self, x: np.ndarray) -> np.ndarray:
+        """Height ``z(x)`` (m) at distances ``x`` (m)."""
+        x = np.asarray(x, dtype=float)
+        return np.sum(self.amplitude[:, None] * np.sin(2 * math.pi * self.n[:, None] * x[None] + self.phase[:, None]), axis=0)
+
+
+def iso8608_road(road_class: str = "C", speed: float = 20.0, n_min: float = 0.011, n_max: float = 2.83,
+                 count: int = 400, seed: int = 8608, waviness: float = 2.0) -> RandomRoad:
+    """A random ISO 8608 road of ``road_class`` driven at ``speed`` (m/s).
+
+    ``count`` sines on ``n_i = i Δn`` covering ``[n_min, n_max]`` cycles/m (the standard's band
+    is 0.011–2.83 cycles/m), amplitudes from the class PSD, phases uniform with ``seed``.
+    """
+    from ._validate import positive
+
+    V = positive("speed", speed)
+    lo, hi = positive("n_min", n_min), positive("n_max", n_max)
+    if lo >= hi:
+        raise ValueError("n_min must be below n_max")
+    count = int(positive("count", count))
+    dn = hi / count
+    i = np.arange(max(1, math.ceil(lo / dn)), count + 1)
+    n = i * dn
+    amp = np.sqrt(2.0 * iso8608_psd(n, road_class, waviness) * dn)
+    phase = np.random.default_rng(seed).uniform(0.0, 2 * math.pi, n.size)
+    return RandomRoad(road_class, V, n, amp, phase)
+
+
+def band_psd(road: RandomRoad, dx: float = 0.02, bands_per_octave: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """PSD of one generated profile period averaged in fractional-octave bands, beside the class PSD.
+
+    The profile is sampled over exactly one period (``1/Δn`` m) so that the periodogram with a
+    rectangular window resolves every line. Returns band centres (cycles/m), the generated PSD
+    and the ISO 8608 class PSD averaged over the same bands (m³).
+    """
+    from ._validate import positive
+
+    dx = positive("dx", dx)
+    L = 1.0 / (road.n[1] - road.n[0])
+    N = int(round(L / dx))
+    x = np.arange(N) * (L / N)
+    z = road.profile(x)
+    Z = np.fft.rfft(z) / N
+    n = np.fft.rfftfreq(N, L / N)
+    G = 2 * np.abs(Z) ** 2 * L  # one-sided PSD, m³ (power per cycle/m)
+    edges = road.n[0] * 2.0 ** (np.arange(0, 64) / bands_per_octave)
+    edges = edges[edges <= road.n[-1] * 1.0001]
+    idx = np.rint(road.n * L).astype(int)  # the FFT bin of each line
+    centres, gen, ref = [], [], []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        k = (road.n >= lo) & (road.n < hi)
+        if k.sum() >= 2:
+            centres.append(math.sqrt(lo * hi))
+            gen.append(G[idx[k]].mean())
+            ref.append(iso8608_psd(road.n[k], road.road_class).mean())
+    return np.array(centres), np.array(gen), np.array(ref)

@@ -115,8 +115,10 @@ def test_reproduce_cli_json():
     assert all(keys <= set(r) for r in rows)
     tables = {(r["table"], r["case"], r["window"]) for r in rows}
     assert ("II", 1, "start-up") in tables and ("III", 3, "steady-state") in tables
-    quantities = {r["quantity"] for r in rows if r["table"] in ("II", "III")}  # noqa: F841
-    assert quantities == {"max_stroke", "max_velocity", "peak_force", "rms_force", "peak_power", "rms_power"}
+    quantities = {r["quantity"] for r in rows if r["table"] in ("II", "III")}
+    assert quantities == {"max_stroke", "max_velocity", "peak_force", "rms_force", "peak_power", "rms_power", "comfort_time"}
+    comfort = [r for r in rows if r["quantity"] == "comfort_time"]
+    assert [r["case"] for r in comfort] == [1, 2, 3] and [r["paper"] for r in comfort] == [4.0, 1.0, 0.01667]
     for r in rows:
         assert math.isfinite(r["computed"])
         if r["paper"] is not None:  # rows such as the chosen load resistance have no paper value

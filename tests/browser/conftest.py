@@ -94,13 +94,14 @@ def site_page(chromium):
 
 
 @pytest.fixture(scope="session")
-def voila_url():
-    """Voilà serving chapter 1 on 127.0.0.1 with a live kernel."""
+def voila_url(tmp_path_factory):
+    """Voilà serving chapter 1 on 127.0.0.1 with a live kernel (its log is printed if a test fails)."""
     port = _free_port()
     exe = shutil.which("voila", path=str(Path(sys.executable).parent)) or "voila"
+    log = open(tmp_path_factory.mktemp("voila") / "voila.log", "w+")
     proc = subprocess.Popen([exe, str(ROOT / "notebooks" / "01-requirements.ipynb"), "--no-browser", f"--port={port}",
                              "--Voila.ip=127.0.0.1", "--Voila.tornado_settings={'allow_origin': '*'}"],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env={**os.environ, "MPLBACKEND": "module://matplotlib_inline.backend_inline"})
+                            stdout=log, stderr=subprocess.STDOUT, env={**os.environ, "MPLBACKEND": "module://matplotlib_inline.backend_inline"})
     url = f"http://127.0.0.1:{port}"
     deadline = time.time() + 60
     while time.time() < deadline:
@@ -112,7 +113,7 @@ def voila_url():
     else:
         proc.kill()
         pytest.fail("Voilà did not start")
-    yield url
+    yield url, log
     proc.terminate()
     try:
         proc.wait(10)

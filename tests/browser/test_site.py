@@ -71,10 +71,16 @@ def test_reader_features(site_page, site_url):
 def test_voila_slider_recomputes_through_the_package(chromium, voila_url):
     from suspension import TABLE_I, requirements_for, table_ii_road
 
+    url, log = voila_url
     ctx = chromium.new_context(viewport={"width": 1300, "height": 900})
     pg = ctx.new_page()
-    pg.goto(voila_url, timeout=180000)
-    pg.wait_for_selector("table:has-text('rms force')", timeout=180000)
+    try:
+        _open_voila(pg, url)
+    except Exception:
+        log.flush()
+        log.seek(0)
+        print("Voilà log:\n" + log.read()[-4000:])
+        raise
     slider = pg.locator(".widget-slider", has_text="C (N·s/m)").nth(1)  # the requirements explorer's C
     assert slider.locator(".widget-readout").inner_text().strip() == "3000"
     before = _rms_force(pg)
@@ -88,6 +94,20 @@ def test_voila_slider_recomputes_through_the_package(chromium, voila_url):
     assert _rms_force(pg) == pytest.approx(expected, abs=1e-3)
     assert _rms_force(pg) != before
     ctx.close()
+
+
+def _open_voila(pg, url: str) -> None:
+    """Load the app, once more if the first kernel start was slow (Voilà executes the whole chapter)."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    for attempt in range(2):
+        try:
+            pg.goto(url, timeout=120000)
+            pg.wait_for_selector("table:has-text('rms force')", timeout=120000)
+            return
+        except PlaywrightTimeout:
+            if attempt:
+                raise
 
 
 def _rms_force(pg) -> float:

@@ -1,0 +1,160 @@
+"""Ride comfort, road holding and actuator requirements on ISO 8608 random roads (SI units).
+
+A :class:`~suspension.road.RandomRoad` is a sum of sines on a uniform frequency grid, so every
+linear response is known exactly: RMS values follow from the phasors by Parseval, and one full
+period of any output is synthesised exactly at its sample times by an inverse FFT (peaks and
+the non-linear power ``F v`` come from that series).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validate import positive
+from .comfort import weighting_gain
+from .quarter_car import TABLE_I, QuarterCar, state_space
+from .response import frequency_response
+from .road import RandomRoad, iso8608_road
+
+G = 9.81
+
+
+def _phasors(params: QuarterCar, kind: str, road: RandomRoad, outputs: tuple[str, ...]) -> dict[str, np.ndarray]:
+    ss = state_space(params, kind)
+    f = road.frequencies
+    base = road.amplitude * np.exp(1j * road.phase)
+    return {o: base * frequency_response(ss, f, o) for o in outputs}
+
+
+def synthesize(road: RandomRoad, Y: np.ndarray, oversample: int = 16) -> tuple[np.ndarray, np.ndarray]:
+    """One period of ``y(t) = Σ Im(Y_k e^{j ω_k t})`` sampled exactly, by inverse FFT. Returns ``(t, y)``."""
+    k = np.rint(road.n / (road.n[1] - road.n[0])).astype(int)
+    M = int(2 ** math.ceil(math.log2(max(8, int(oversample) * (k.max() + 1)))))
+    Z = np.zeros(M, dtype=complex)
+    Z[k] = Y
+    y = np.imag(np.fft.ifft(Z) * M)
+    return np.arange(M) * road.period / M, y
+
+
+def ride_metrics(params: QuarterCar = TABLE_I, kind: str = "electromagnetic", road: RandomRoad | None = None) -> dict[str, float]:
+    """Comfort, road holding and actuator figures of one suspension on one random road.
+
+    Returns ``a_w`` (W_k-weighted RMS body acceleration, m/s²), ``travel_rms`` (m), ``stroke`` (peak-to-peak
+    deflection, m), ``tyre_load_rms`` (N) and its ratio to the static wheel load, the actuator's
+    ``rms_force``/``peak_force`` (N), ``max_velocity`` (m/s), ``rms_power``/``peak_power`` (W).
+    """
+    road = iso8608_road() if road is None else road
+    ph = _phasors(params, kind, road, ("a_s", "deflection", "tyre_load", "force", "v_rel"))
+    f = road.frequencies
+    rms = lambda Y: float(math.sqrt(np.sum(np.abs(Y) ** 2) / 2))  # noqa: E731
+    series = {o: synthesize(road, Y)[1] for o, Y in ph.items() if o in ("deflection", "force", "v_rel")}
+    p = series["force"] * series["v_rel"]
+    static = (params.sprung_mass + params.unsprung_mass) * G
+    return {"a_w": rms(ph["a_s"] * weighting_gain(f, "Wk")), "a_rms": rms(ph["a_s"]),
+            "travel_rms": rms(ph["deflection"]), "stroke": float(np.ptp(series["deflection"])),
+            "tyre_load_rms": rms(ph["tyre_load"]), "tyre_load_ratio": rms(ph["tyre_load"]) / static,
+            "rms_force": rms(ph["force"]), "peak_force": float(np.abs(series["force"]).max()),
+            "max_velocity": float(np.abs(series["v_rel"]).max()),
+            "rms_power": float(math.sqrt(np.mean(p * p))), "peak_power": float(np.abs(p).max())}
+
+
+def requirement_sweep(classes=("A", "B", "C", "D"), speeds_kmh=(30, 50, 70, 90, 110, 130),
+                      kinds=("passive", "hydraulic", "electromagnetic"), params: QuarterCar = TABLE_I,
+                      count: int = 400, seed: int = 8608, progress: bool = True):
+    """:func:`ride_metrics` over road classes, speeds (km/h) and suspensions, as a DataFrame (progress bar optional)."""
+    import pandas as pd
+
+    jobs = [(c, v, k) for c in classes for v in speeds_kmh for k in kinds]
+    it = jobs
+    if progress:
+        from tqdm.auto import tqdm
+
+        it = tqdm(jobs, desc="random roads", leave=False)
+    rows = []
+    for c, v, k in it:
+        road = iso8608_road(c, positive("speed", v) / 3.6, count=count, seed=seed)
+        rows.append({"class": c, "speed (km/h)": v, "suspension": k, **ride_metrics(params, k, road)})
+    return pd.DataFrame(rows)
+
+
+def carpet(skyhook_gains: np.ndarray, dampings: np.ndarray, road: RandomRoad | None = None,
+           params: QuarterCar = TABLE_I) -> dict[str, np.ndarray]:
+    """``a_w`` and tyre-load ratio of the electromagnetic suspension over a grid of ``C`` × ``b_s`` (N·s/m), exact."""
+    road = iso8608_road() if road is None else road
+    f = road.frequencies
+    wk = weighting_gain(f, "Wk")
+    A = np.zeros((len(skyhook_gains), len(dampings)))
+    T = np.zeros_like(A)
+    static = (params.sprung_mass + params.unsprung_mass) * G
+    for i, c in enumerate(skyhook_gains):
+        for j, b in enumerate(dampings):
+            ph = _phasors(params.with_(skyhook_gain=float(c), damping=float(b)), "electromagnetic", road, ("a_s", "tyre_load"))
+            A[i, j] = math.sqrt(np.sum(np.abs(ph["a_s"] * wk) ** 2) / 2)
+            T[i, j] = math.sqrt(np.sum(np.abs(ph["tyre_load"]) ** 2) / 2) / static
+    return {"C": np.asarray(skyhook_gains, float), "b_s": np.asarray(dampings, float), "a_w": A, "tyre_load_ratio": T}
+
+
+def table_iii_exposures(kind: str = "reduced-comfort", level: float = 1.0, params: QuarterCar = TABLE_I,
+                        frequencies: tuple[float, ...] | None = None):
+    """Allowed exposure (h) for the three Table III roads: each sine's steady-state body acceleration
+    (RMS, phasors) judged band by band against ISO 2631 (1985); ``frequencies`` restricts the
+    judgement to some of the components (e.g. ``(1.2,)``)."""
+    from .comfort import exposure_time
+    from .road import TABLE_III_CASES
+
+    ss = state_space(params, "electromagnetic")
+    out = {}
+    for case, comps in TABLE_III_CASES.items():
+        acc = [(f, a * abs(frequency_response(ss, [f], "a_s")[0]) / math.sqrt(2)) for a, f in comps
+               if frequencies is None or f in frequencies]
+        out[case] = (acc, exposure_time(acc, kind, level))
+    return out
+
+
+def table_iii_comfort_frame():
+    """Table III exposure times: the paper's, our literal reading of ISO 2631, and two fitted readings."""
+    import pandas as pd
+
+    from . import paper
+    from .comfort import fit_boundary_level
+
+    hours = [paper.TABLE_III[c]["comfort_time_h"] for c in (1, 2, 3)]
+    literal = table_iii_exposures()
+    both = fit_boundary_level([literal[c][0] for c in (1, 2, 3)], hours)
+    low = table_iii_exposures(frequencies=(1.2,))
+    only12 = fit_boundary_level([low[c][0] for c in (1, 2, 3)], hours)
+    fitted_both = table_iii_exposures(level=both)
+    fitted_12 = table_iii_exposures(level=only12, frequencies=(1.2,))
+    rows = []
+    for c in (1, 2, 3):
+        acc = dict(literal[c][0])
+        rows.append({"case": c, "a 1.2 Hz (m/s² RMS)": acc[1.2], "a 9 Hz (m/s² RMS)": acc[9.0], "paper (h)": hours[c - 1],
+                     "ISO 2631, band by band (h)": literal[c][1].hours, "governing (Hz)": literal[c][1].governing_frequency,
+                     f"boundary ×{both:.2f}, both bands (h)": fitted_both[c][1].hours,
+                     f"boundary ×{only12:.2f}, 1.2 Hz only (h)": fitted_12[c][1].hours})
+    return pd.DataFrame(rows).set_index("case"), both, only12
+
+
+def coverage_frame(sweep, kind: str = "electromagnetic"):
+    """Worst case of each road class over the swept speeds, for ``kind``, beside Table IV (mm, N, m/s, W)."""
+    import pandas as pd
+
+    from . import paper
+
+    t4 = paper.TABLE_IV
+    d = sweep[sweep["suspension"] == kind]
+    rows = []
+    for cls, g in d.groupby("class"):
+        worst = {"class": cls, "stroke (mm)": 1e3 * g["stroke"].max(), "RMS force (N)": g["rms_force"].max(),
+                 "peak force (N)": g["peak_force"].max(), "max velocity (m/s)": g["max_velocity"].max(),
+                 "RMS power (W)": g["rms_power"].max(), "a_w at worst speed (m/s²)": g["a_w"].max()}
+        ok = (worst["stroke (mm)"] <= t4["stroke_mm"] and worst["RMS force (N)"] <= t4["steady_state_force_N"]
+              and worst["max velocity (m/s)"] <= t4["peak_velocity_m_s"] and worst["RMS power (W)"] <= t4["rms_power_W"])
+        worst["within Table IV at every speed"] = "yes" if ok else "no"
+        rows.append(worst)
+    rows.append({"class": "Table IV", "stroke (mm)": t4["stroke_mm"], "RMS force (N)": t4["steady_state_force_N"],
+                 "peak force (N)": None, "max velocity (m/s)": t4["peak_velocity_m_s"], "RMS power (W)": t4["rms_power_W"],
+                 "a_w at worst speed (m/s²)": None, "within Table IV at every speed": ""})
+    return pd.DataFrame(rows).set_index("class")
