@@ -8,7 +8,8 @@ PY      := $(BIN)/python
 STAMP   := $(VENV)/.requirements-installed
 VENDOR  := _vendor/.installed
 HTML    := _build/html/index.html
-JB      := $(BIN)/jupyter-book build . -W -n --keep-going
+# the inline backend whatever MPLBACKEND the caller exported, so that every figure is in the book
+JB      := MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter-book build . -W -n --keep-going
 
 .PHONY: help setup book test test-package test-notebooks test-book test-browser lab app reproduce bench clean
 

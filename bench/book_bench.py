@@ -32,33 +32,24 @@ def timed(cmd: list[str], **kw) -> float:
 
 def builds() -> None:
     build = [str(BIN / "jupyter-book"), "build", ".", "-W", "-n", "--keep-going"]
+    inline = {**os.environ, "MPLBACKEND": "module://matplotlib_inline.backend_inline"}
     shutil.rmtree(ROOT / "_build", ignore_errors=True)
-    print(f"clean book build (executes every chapter)   {timed(build):8.1f} s")
+    print(f"clean book build (executes every chapter)   {timed(build, env=inline):8.1f} s")
     (ROOT / "book" / "intro.md").touch()
-    print(f"rebuild after a one-page change (cache)     {timed(build):8.1f} s")
+    print(f"rebuild after a one-page change (cache)     {timed(build, env=inline):8.1f} s")
     env = {**os.environ, "MPLBACKEND": "Agg"}
     nbval = [sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p", "no:cacheprovider", "-q", "notebooks"]
     print(f"nbval run of every notebook                 {timed(nbval, env=env):8.1f} s")
 
 
-def _sliders(widget):
-    import ipywidgets as w
-
-    stack, out = [widget], []
-    while stack:
-        x = stack.pop()
-        if isinstance(x, w.FloatSlider):
-            out.append(x)
-        stack.extend(getattr(x, "children", ()))
-    return out
-
-
 def latency(make, slider_label: str, values: list[float]) -> np.ndarray:
+    from suspension.widgets import find_sliders
+
     show = plt.show
     plt.show = lambda *a, **k: [plt.figure(n).canvas.draw() for n in plt.get_fignums()]  # render like the inline backend
     try:
         view = make()
-        slider = next(s for s in _sliders(view) if s.description == slider_label)
+        slider = next(s for s in find_sliders(view) if s.description == slider_label)
         times = []
         for v in values:
             t0 = time.perf_counter()

@@ -62,6 +62,10 @@ class LoopResult:
         """Power drawn from the DC supply by both bridges (lossless switches), W; negative = regeneration."""
         return self.u_a * self.i_a + self.u_b * self.i_b
 
+    def supply_current(self, supply_voltage: float) -> np.ndarray:
+        """Current drawn from the DC supply of ``supply_voltage`` (V) by both bridges, A (negative = charging)."""
+        return self.supply_power / positive("supply_voltage", supply_voltage)
+
     @property
     def copper_loss(self) -> np.ndarray:
         """``R (i_A² + i_B²)``, W."""

@@ -103,3 +103,14 @@ def transmissibility_explorer(params: QuarterCar = TABLE_I) -> w.Widget:
         s.observe(draw, names="value")
     draw()
     return w.VBox([w.HBox([w.VBox(list(sliders.values())[:3]), w.VBox(list(sliders.values())[3:])]), out])
+
+
+def find_sliders(widget: w.Widget) -> list[w.FloatSlider]:
+    """Every :class:`ipywidgets.FloatSlider` inside a view (for scripting, tests and benchmarks)."""
+    stack, out = [widget], []
+    while stack:
+        x = stack.pop()
+        if isinstance(x, w.FloatSlider):
+            out.append(x)
+        stack.extend(getattr(x, "children", ()))
+    return out

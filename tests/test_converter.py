@@ -108,6 +108,7 @@ def test_closed_loop_close_to_ideal_force(road):
 def test_energy_balance_of_the_drive():
     loop = simulate_loop(road=table_ii_road(), duration=0.4, sample_time=2e-6)
     e = loop.energy()
+    np.testing.assert_allclose(loop.supply_current(50.0) * 50.0, loop.supply_power)
     magnetic = 0.5 * ACT.inductance * (loop.i_a[-1] ** 2 + loop.i_b[-1] ** 2)
     # battery (exact, per interval) = copper + mechanical (sampled) + stored magnetic energy
     assert e["battery_net"] == pytest.approx(e["copper_loss"] + e["mechanical"] + magnetic, abs=0.005 * e["battery_drawn"])

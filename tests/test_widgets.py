@@ -3,24 +3,13 @@
 import ipywidgets as w
 
 from suspension import TABLE_I
-from suspension.widgets import _guarded, requirements_explorer, transmissibility_explorer
-
-
-def _sliders(widget):
-    out = []
-    stack = [widget]
-    while stack:
-        x = stack.pop()
-        if isinstance(x, w.FloatSlider):
-            out.append(x)
-        stack.extend(getattr(x, "children", ()))
-    return out
+from suspension.widgets import _guarded, find_sliders, requirements_explorer, transmissibility_explorer
 
 
 def test_explorers_build_and_redraw():
     for make in (requirements_explorer, transmissibility_explorer):
         view = make(TABLE_I)
-        sliders = _sliders(view)
+        sliders = find_sliders(view)
         assert {"m_s (kg)", "k_s (N/m)", "C (N·s/m)"} <= {s.description for s in sliders}
         s = next(s for s in sliders if s.description == "C (N·s/m)")
         s.value = 1500.0  # triggers a redraw through the package; must not raise

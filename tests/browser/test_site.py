@@ -40,6 +40,9 @@ def test_page_renders_offline(site_page, site_url, path):
     if n_math:
         assert pg.locator("mjx-container").count() > 0, "equations were not typeset"
         assert pg.locator("mjx-merror, .MathJax_Error").count() == 0, "MathJax reported an error"
+    # chapters carry their static figures (a build whose kernel had a non-inline backend loses them)
+    if path.startswith("notebooks/"):
+        assert pg.locator(".cell_output img").count() >= 3, "a chapter page has lost its figures"
     # every image has loaded
     broken = pg.evaluate("() => [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
     assert broken == []
