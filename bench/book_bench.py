@@ -65,7 +65,7 @@ def widgets() -> None:
     import contextlib
     import io
 
-    from suspension.design_widgets import drive_explorer, fea_explorer, sizing_explorer, workbench_explorer
+    from suspension.design_widgets import drive_explorer, fea_explorer, ride_explorer, sizing_explorer, workbench_explorer
     from suspension.widgets import requirements_explorer, transmissibility_explorer
 
     cases = [("ch1 requirements explorer (C)", requirements_explorer, "C (N·s/m)", list(np.linspace(2000, 4000, 12))),
@@ -73,7 +73,8 @@ def widgets() -> None:
              ("ch2 sizing explorer (d3)", sizing_explorer, "d3 (mm)", list(np.linspace(90, 130, 12))),
              ("ch2 FEA explorer (coil NI)", fea_explorer, "coil NI (A·turns)", list(np.linspace(500, 2000, 8))),
              ("ch3 drive explorer (speed)", drive_explorer, "speed v (m/s)", list(np.linspace(-1, 1, 12))),
-             ("ch4 workbench explorer (load R_L)", workbench_explorer, "load R_L (Ω)", list(np.linspace(0.2, 2.0, 8)))]
+             ("ch4 workbench explorer (load R_L)", workbench_explorer, "load R_L (Ω)", list(np.linspace(0.2, 2.0, 8))),
+             ("ch5 ride explorer (speed)", ride_explorer, "speed (km/h)", list(np.linspace(20, 140, 12)))]
     for name, make, label, values in cases:
         with contextlib.redirect_stdout(io.StringIO()):  # the views' tables, printed outside a kernel
             t = latency(make, label, values)

@@ -37,14 +37,19 @@ def parameter_sliders(params: QuarterCar = TABLE_I) -> dict[str, w.FloatSlider]:
     }
 
 
-def _guarded(out: w.Output, draw: Callable[[], None]) -> None:
-    """Run ``draw`` into ``out``; show a ``ValueError`` as a one-line message."""
+def _guarded(out: w.Output, draw: Callable[[], None]) -> bool:
+    """Run ``draw`` into ``out``; show a ``ValueError`` as a one-line message instead of a traceback.
+
+    Returns whether the view was drawn.
+    """
     with out:
         out.clear_output(wait=True)
         try:
             draw()
         except ValueError as err:
             display(w.HTML(f"<b style='color:#b00'>Invalid input:</b> {err}"))
+            return False
+    return True
 
 
 def requirements_explorer(params: QuarterCar = TABLE_I) -> w.Widget:
