@@ -50,7 +50,8 @@ def table_v_model(configuration: str = "axial", ampere_turns: float | None = Non
     at = TABLE_V_AMPERE_TURNS[configuration] if ampere_turns is None else ampere_turns
     if configuration == "axial":
         return PolePitchModel("axial", d1=d.d1, d2=d.d2, d3=d.d3, hp=d.hp, hm=d.hm, magnet=magnet,
-                              magnet_temperature=temperature, ampere_turns_a=at)
+                              magnet_temperature=temperature, ampere_turns_a=at,
+                              clearance=d.air_gap - d.coil_radial)
     g = radial_design(d)
     return PolePitchModel("radial", d1=g["d1"], d2=g["d2"], d3=g["d3"], pitch=g["pitch"], rod_diameter=g["rod_diameter"],
                           magnet=magnet, magnet_temperature=temperature, ampere_turns_a=at)
