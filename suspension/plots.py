@@ -151,11 +151,8 @@ def windows_frame(road: Road, published: dict[str, float] | None = None) -> pd.D
     """Requirements of ``road`` in the start-up and steady-state windows side by side."""
     from .requirements import requirements_for
 
-    parts = []
-    for w in WINDOWS:
-        f = requirements_frame(requirements_for(road, w), published)
-        keep = [c for c in ("ours", "deviation %") if c in f.columns]
-        parts.append(f[keep].rename(columns={c: f"{c} ({w})" for c in keep}))
-    first = requirements_frame(requirements_for(road, WINDOWS[0]), published)
+    frames = {w: requirements_frame(requirements_for(road, w), published) for w in WINDOWS}
+    first = frames[WINDOWS[0]]
     cols = ["unit"] + (["paper"] if published is not None else [])
+    parts = [f[[c for c in ("ours", "deviation %") if c in f.columns]].add_suffix(f" ({w})") for w, f in frames.items()]
     return pd.concat([first[cols], *parts], axis=1)

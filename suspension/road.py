@@ -15,7 +15,7 @@ from typing import Iterable
 
 import numpy as np
 
-from ._validate import finite, non_negative
+from ._validate import finite, non_negative, positive
 
 INCH = 0.0254
 """One inch in metres: the paper's 1-in amplitude is 25.4 mm."""
@@ -139,8 +139,6 @@ def drum_road(frequency: float = 3.28, amplitude: float = 0.008,
     ``harmonics`` holds ``(order, relative amplitude)`` pairs; phases alternate 0 and π/2 so that
     the profile is not symmetric (a drum bump rises faster than it falls).
     """
-    from ._validate import positive
-
     f = positive("frequency", frequency)
     a = non_negative("amplitude", amplitude)
     comps = [Sine(a, f)]
@@ -210,8 +208,6 @@ def iso8608_road(road_class: str = "C", speed: float = 20.0, n_min: float = 0.01
     ``count`` sines on ``n_i = i Δn`` covering ``[n_min, n_max]`` cycles/m (the standard's band
     is 0.011–2.83 cycles/m), amplitudes from the class PSD, phases uniform with ``seed``.
     """
-    from ._validate import positive
-
     V = positive("speed", speed)
     lo, hi = positive("n_min", n_min), positive("n_max", n_max)
     if lo >= hi:
@@ -232,8 +228,6 @@ def band_psd(road: RandomRoad, dx: float = 0.02, bands_per_octave: int = 3) -> t
     rectangular window resolves every line. Returns band centres (cycles/m), the generated PSD
     and the ISO 8608 class PSD averaged over the same bands (m³).
     """
-    from ._validate import positive
-
     dx = positive("dx", dx)
     L = 1.0 / (road.n[1] - road.n[0])
     N = int(round(L / dx))
