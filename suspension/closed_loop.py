@@ -22,7 +22,7 @@ from scipy.optimize import brentq
 
 from ._validate import positive
 from .converter import HysteresisBridge, TwoPhaseActuator
-from .quarter_car import TABLE_I, QuarterCar
+from .quarter_car import TABLE_I, QuarterCar, force_law, state_space
 from .road import Road, as_sum
 
 
@@ -99,30 +99,31 @@ class LoopResult:
 
 
 def _layout(params: QuarterCar, act: TwoPhaseActuator, road: Road):
+    """The loop's constant part: the plant of eqs (4)–(5) (its road input driven by oscillator
+    states), the two RL circuits, and the initial oscillator states."""
+    plant = state_space(params, "plant")
     comps = [c for c in as_sum(road).components]
     n = 6 + 2 * len(comps)
     A0 = np.zeros((n, n))
-    ms, mu, ks, kt = params.sprung_mass, params.unsprung_mass, params.spring_stiffness, params.tyre_stiffness
-    A0[0, 2] = A0[1, 3] = 1.0
-    A0[2, 0], A0[2, 1] = -ks / ms, ks / ms
-    A0[3, 0], A0[3, 1] = ks / mu, -(ks + kt) / mu
+    A0[:4, :4] = plant.A
     A0[4, 4] = A0[5, 5] = -act.resistance / act.inductance
     x0 = np.zeros(n)
     for k, c in enumerate(comps):
         j = 6 + 2 * k
         A0[j, j + 1] = 1.0
         A0[j + 1, j] = -c.omega ** 2
-        A0[3, j] = kt / mu
+        A0[:4, j] = plant.B[:, 0]  # z_r = Σ w1
         x0[j] = c.amplitude * math.sin(c.phase)
         x0[j + 1] = c.amplitude * c.omega * math.cos(c.phase)
-    return A0, x0, comps
+    return A0, x0, comps, plant.B[:, 1]
 
 
-def _a_theta(A0: np.ndarray, params: QuarterCar, act: TwoPhaseActuator, s: float, c: float) -> np.ndarray:
+def _a_theta(A0: np.ndarray, force_input: np.ndarray, act: TwoPhaseActuator, s: float, c: float) -> np.ndarray:
+    """``A`` with the commutation angle held: force ``KΦ(s i_A + c i_B)`` into the plant, back-EMF into the circuits."""
     A = A0.copy()
-    k, ms, mu, L = act.force_constant, params.sprung_mass, params.unsprung_mass, act.inductance
-    A[2, 4], A[2, 5] = k * s / ms, k * c / ms
-    A[3, 4], A[3, 5] = -k * s / mu, -k * c / mu
+    k, L = act.force_constant, act.inductance
+    A[:4, 4] = force_input * k * s
+    A[:4, 5] = force_input * k * c
     A[4, 2], A[4, 3] = -k * s / L, k * s / L
     A[5, 2], A[5, 3] = -k * c / L, k * c / L
     return A
@@ -130,9 +131,9 @@ def _a_theta(A0: np.ndarray, params: QuarterCar, act: TwoPhaseActuator, s: float
 
 def _switching_rows(n: int, params: QuarterCar, act: TwoPhaseActuator, s: float, c: float) -> np.ndarray:
     """Rows ``r`` with ``i - i* = r·x`` for phases A and B (force law (6), commutation)."""
-    b, C, k = params.damping, params.skyhook_gain, act.force_constant
+    k = act.force_constant
     fref = np.zeros(n)
-    fref[2], fref[3] = -(b + C), b  # F* = -b (v_s - v_u) - C v_s
+    fref[:4] = force_law(params, "electromagnetic")  # F* of eq (6)
     rows = np.zeros((2, n))
     rows[0, 4], rows[1, 5] = 1.0, 1.0
     rows[0] -= s / k * fref
@@ -166,7 +167,7 @@ def simulate_loop(params: QuarterCar = TABLE_I, actuator: TwoPhaseActuator = Two
     sample_time = positive("sample_time", sample_time)
     max_interval = positive("max_interval", max_interval)
     act, br = actuator, bridge
-    A0, x, comps = _layout(params, act, road)
+    A0, x, comps, f_in = _layout(params, act, road)
     n = A0.shape[0]
     U, di, L = br.supply_voltage, br.band, act.inductance
     out_t = np.arange(0.0, duration + 0.5 * sample_time, sample_time)
@@ -190,7 +191,7 @@ def simulate_loop(params: QuarterCar = TABLE_I, actuator: TwoPhaseActuator = Two
                 u[ph] = -U
             elif u[ph] < 0 and err[ph] < -di:
                 u[ph] = U
-        A = _a_theta(A0, params, act, s, c)
+        A = _a_theta(A0, f_in, act, s, c)
         bvec = np.zeros(n)
         bvec[4], bvec[5] = u[0] / L, u[1] / L
         xp = -np.linalg.solve(A, bvec)
@@ -249,8 +250,10 @@ def _result(t, X, UA, UB, params, act, comps, sw, battery=None) -> LoopResult:
     zr = sum(X[:, 6 + 2 * k] for k in range(len(comps)))
     theta = math.pi * (zs - zu) / act.pole_pitch + math.pi / 2
     F = act.force(ia, ib, theta)
-    fref = -params.damping * (vs - vu) - params.skyhook_gain * vs
-    a_s = (-params.spring_stiffness * (zs - zu) + F) / params.sprung_mass
+    fref = X[:, :4] @ force_law(params, "electromagnetic")  # eq (6)
+    plant = state_space(params, "plant")
+    k_a = plant.output_index("a_s")
+    a_s = X[:, :4] @ plant.C[k_a] + np.column_stack([zr, F]) @ plant.D[k_a]
     return LoopResult(t=t, z_s=zs, z_u=zu, v_s=vs, v_u=vu, i_a=ia, i_b=ib, u_a=UA, u_b=UB, road=zr, theta=theta,
                       force=F, force_reference=fref, a_s=a_s, switch_times=(np.array(sw[0]), np.array(sw[1])),
                       actuator=act, battery_intervals=battery)
@@ -265,13 +268,12 @@ def simulate_loop_fixed_step(params: QuarterCar = TABLE_I, actuator: TwoPhaseAct
 
     road = table_ii_road() if road is None else road
     act, br = actuator, bridge
-    A0, x, comps = _layout(params, act, road)
-    n = A0.shape[0]
+    A0, x, comps, f_in = _layout(params, act, road)
     U, di, L = br.supply_voltage, br.band, act.inductance
     nsteps = int(round(positive("duration", duration) / positive("dt", dt)))
     every = max(1, int(round(sample_time / dt)))
     u = np.array([U, U])
-    k, tau, ms, mu = act.force_constant, act.pole_pitch, params.sprung_mass, params.unsprung_mass
+    k, tau = act.force_constant, act.pole_pitch
 
     def f(x: np.ndarray) -> np.ndarray:
         th = math.pi * (x[0] - x[1]) / tau + math.pi / 2
@@ -279,18 +281,17 @@ def simulate_loop_fixed_step(params: QuarterCar = TABLE_I, actuator: TwoPhaseAct
         dx = A0 @ x
         F = k * (s * x[4] + c * x[5])
         vr = x[2] - x[3]
-        dx[2] += F / ms
-        dx[3] -= F / mu
+        dx[:4] += f_in * F
         dx[4] += (u[0] - k * s * vr) / L
         dx[5] += (u[1] - k * c * vr) / L
         return dx
 
     ts, Xs, UA, UB = [], [], [], []
     sw: list[list[float]] = [[], []]
-    b, C = params.damping, params.skyhook_gain
+    g = force_law(params, "electromagnetic")
     for j in range(nsteps + 1):
         th = math.pi * (x[0] - x[1]) / tau + math.pi / 2
-        fref = -b * (x[2] - x[3]) - C * x[2]
+        fref = g @ x[:4]
         err = np.array([x[4] - fref / k * math.sin(th), x[5] - fref / k * math.cos(th)])
         for ph in (0, 1):
             if u[ph] > 0 and err[ph] > di:
@@ -322,9 +323,10 @@ def compare_with_ideal(loop: LoopResult, ideal) -> dict[str, float]:
     RMS force and body acceleration of both, force tracking error (RMS and largest), stroke (mm),
     largest device switching frequency (Hz), and the energy of :meth:`LoopResult.energy` (J).
     """
+    from .comfort import rms
+
     sw = [s for s in loop.switch_times if s.size > 2]
     fmax = max(float((1.0 / (s[2:] - s[:-2])).max()) for s in sw) if sw else 0.0
-    rms = lambda x: float(np.sqrt(np.mean(np.asarray(x) ** 2)))  # noqa: E731
     return {"rms_force_drive_N": rms(loop.force), "rms_force_ideal_N": rms(ideal["force"]),
             "force_tracking_rms_N": rms(loop.force - loop.force_reference),
             "force_tracking_max_N": float(np.abs(loop.force - loop.force_reference).max()),

@@ -138,7 +138,7 @@ def simulate_rig(mode: str = "generator", road: Road | None = None, duration: fl
     RL = non_negative("load_resistance", load_resistance)
     Rt = act.resistance + RL
     k, tau = act.force_constant, act.pole_pitch
-    ms, mu, ks, kt = params.sprung_mass, params.unsprung_mass, params.spring_stiffness, params.tyre_stiffness
+    plant = state_space(params, "plant")  # eqs (4)–(5) with the actuator force as an input
     rd = as_sum(road)
 
     def forces(x):
@@ -153,10 +153,9 @@ def simulate_rig(mode: str = "generator", road: Road | None = None, duration: fl
 
     def rhs(tt, x):
         F, ia, ib, s, c, v = forces(x)
-        zr = float(rd.displacement(tt))
-        dx = [x[2], x[3], (-ks * (x[0] - x[1]) + F) / ms, (ks * (x[0] - x[1]) - kt * (x[1] - zr) - F) / mu]
+        dx = plant.A @ x[:4] + plant.B @ np.array([float(rd.displacement(tt)), F])
         if L > 0:
-            dx += [(-Rt * ia - k * v * s) / L, (-Rt * ib - k * v * c) / L]
+            return np.r_[dx, (-Rt * ia - k * v * s) / L, (-Rt * ib - k * v * c) / L]
         return dx
 
     n = 6 if L > 0 else 4
@@ -170,7 +169,8 @@ def simulate_rig(mode: str = "generator", road: Road | None = None, duration: fl
     for j, x in enumerate(X):
         F[j], ia, ib, *_ = forces(x)
         i2[j] = ia * ia + ib * ib
-    a_s = (-ks * (X[:, 0] - X[:, 1]) + F) / ms
+    k_a = plant.output_index("a_s")
+    a_s = X[:, :4] @ plant.C[k_a] + np.column_stack([rd.displacement(t), F]) @ plant.D[k_a]
     return RigResult(t, rd.displacement(t), X[:, 0], X[:, 1], a_s, F, X[:, 2] - X[:, 3], mode,
                      load_power=RL * i2, copper_power=act.resistance * i2)
 
