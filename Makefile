@@ -58,8 +58,8 @@ book: setup
 test-package: setup
 	$(PY) -m pytest tests -q --ignore=tests/browser
 
-# nbval executes every chapter: each cell must run without error, and each cell whose first line is
-# `# NBVAL_CHECK_OUTPUT` must print what is stored in the notebook (after tests/nbval_sanitize.cfg).
+# nbval executes every chapter: each cell must run without error, and each cell
+# tagged `nbval-check-output` (cell metadata, so readers never see it) must print what is stored in the notebook (after tests/nbval_sanitize.cfg).
 test-notebooks: setup
 	MPLBACKEND=Agg $(PY) -m pytest --nbval-lax --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg \
 	  -p no:cacheprovider notebooks -q

@@ -22,9 +22,9 @@ def main(repeats: int = 2) -> None:
     import control as ct
 
     print(f"import control                    {time.perf_counter() - t0:6.2f} s")
-    from suspension.vehicle import control as C
-    from suspension.vehicle import control_benchmark as cb
-    from suspension.vehicle.control_hinf import closed_loop_norm, generalized_plant, synthesize
+    from suspension.system import control as C
+    from suspension.system import control_benchmark as cb
+    from suspension.system.control_hinf import closed_loop_norm, generalized_plant, synthesize
 
     print("beta   ours: gamma (verified)  s    | hinfsyn: reported gamma, achieved norm, s")
     for beta in cb.BETAS:
@@ -56,7 +56,7 @@ def main(repeats: int = 2) -> None:
     ok = np.mean([r["within_limits"] for r in rows])
     print(f"share of rows within limits        {100 * ok:6.1f} %")
 
-    from suspension.vehicle.control_saturation import simulate_saturated
+    from suspension.system.control_saturation import simulate_saturated
 
     road = C.iso8608_road("D", 130 / 3.6)
     print("class D, 130 km/h: law, a_w linear / saturated (m/s²), force RMS linear / saturated (N), clipped share, s")

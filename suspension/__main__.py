@@ -14,7 +14,7 @@ import sys
 COMMANDS = {
     "reproduce": ("suspension.reproduce", "print the paper's numbers beside ours"),
     "design": ("suspension.machine.design", "print the lightest actuator per cooling beside the prototype"),
-    "control": ("suspension.vehicle.control", "print the controllers' comfort, travel, tyre load and energy"),
+    "control": ("suspension.system.control", "print the controllers' comfort, travel, tyre load and energy"),
 }
 
 

@@ -14,12 +14,12 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from suspension.vehicle import control as C
-from suspension.vehicle.control_energy import Drive, drive_power, hysteresis_frequency
-from suspension.vehicle.control_laws import (MEASUREMENTS, Controller, closed_loop, current_loop_bandwidth,
+from suspension.system import control as C
+from suspension.system.control_energy import Drive, drive_power, hysteresis_frequency
+from suspension.system.control_laws import (MEASUREMENTS, Controller, closed_loop, current_loop_bandwidth,
                                              frequency_responses, groundhook, hybrid, is_stable, passive, skyhook,
                                              static_law)
-from suspension.vehicle.control_lqr import LQRWeights, cost_matrices, design_model, expected_cost, lqr, lqr_design
+from suspension.system.control_lqr import LQRWeights, cost_matrices, design_model, expected_cost, lqr, lqr_design
 from suspension.vehicle.quarter_car import TABLE_I, invariant_point, state_space
 from suspension.vehicle.road import ISO8608_CLASSES, ISO8608_N0, iso8608_road
 
@@ -181,8 +181,8 @@ def _sweep_norm(P, K, w):
 
 
 def test_benchmark_gammas_checked_by_frequency_sweep_and_published():
-    from suspension.vehicle import control_benchmark as cb
-    from suspension.vehicle.control_hinf import generalized_plant
+    from suspension.system import control_benchmark as cb
+    from suspension.system.control_hinf import generalized_plant
 
     w = np.logspace(-2, 4, 6000)
     for beta in cb.BETAS:
@@ -195,7 +195,7 @@ def test_benchmark_gammas_checked_by_frequency_sweep_and_published():
     # the comfort design's controller must not do well on the handling problem and vice versa
     comfort, handling = cb.design(0.01).controller.info["result"], cb.design(0.99).controller.info["result"]
     P_h = generalized_plant(cb.BENCHMARK_CAR, "passive", cb.ACTUATOR_BANDWIDTH, 0.99)
-    from suspension.vehicle.control_hinf import closed_loop_norm
+    from suspension.system.control_hinf import closed_loop_norm
 
     assert closed_loop_norm(P_h, comfort.K) > 1.05 * handling.gamma
 
@@ -204,8 +204,8 @@ def test_benchmark_plant_is_the_mathworks_qcar():
     """Our benchmark car (quarter_car 'passive' + the 1/(s/60+1) actuator in kN) against the example's
     matrices typed from its text, through python-control."""
     import control as ct
-    from suspension.vehicle import control_benchmark as cb
-    from suspension.vehicle.control_hinf import inner_plant
+    from suspension.system import control_benchmark as cb
+    from suspension.system.control_hinf import inner_plant
 
     mb, mw, bs, ks, kt = 300.0, 60.0, 1000.0, 16000.0, 190000.0
     A = np.array([[0, 1, 0, 0], [-ks / mb, -bs / mb, ks / mb, bs / mb], [0, 0, 0, 1],
@@ -229,8 +229,8 @@ def test_benchmark_plant_is_the_mathworks_qcar():
 def test_our_closed_loop_matches_python_control_feedback():
     """closed_loop() (our matrix assembly) against python-control's interconnection of the same car and K."""
     import control as ct
-    from suspension.vehicle import control_benchmark as cb
-    from suspension.vehicle.control_hinf import inner_plant
+    from suspension.system import control_benchmark as cb
+    from suspension.system.control_hinf import inner_plant
 
     d = cb.design(0.5)
     K = d.controller.info["result"].K
@@ -246,7 +246,7 @@ def test_our_closed_loop_matches_python_control_feedback():
 
 
 def test_handling_design_cuts_deflection_and_comfort_design_cuts_body_acceleration():
-    from suspension.vehicle import control_benchmark as cb
+    from suspension.system import control_benchmark as cb
 
     g = cb.gains(np.logspace(0, 2, 400))
     w = g["omega"]["rad/s"]
@@ -257,7 +257,7 @@ def test_handling_design_cuts_deflection_and_comfort_design_cuts_body_accelerati
 
 def test_bump_response_is_exact_against_python_control_simulation():
     import control as ct
-    from suspension.vehicle import control_benchmark as cb
+    from suspension.system import control_benchmark as cb
 
     ss = cb.closed(0.5)
     t = np.arange(0, 1.0 + 1e-12, 0.0025)
@@ -331,8 +331,8 @@ def test_drive_power_balance():
 
 def test_drive_power_against_event_driven_closed_loop():
     """Mean bridge power of our phasor + drive model against the event-driven hysteresis loop of
-    suspension.drive.closed_loop (skyhook, lossless switches) over whole road periods in steady state."""
-    from suspension.drive.closed_loop import simulate_loop
+    suspension.system.closed_loop (skyhook, lossless switches) over whole road periods in steady state."""
+    from suspension.system.closed_loop import simulate_loop
     from suspension.drive.converter import HysteresisBridge, TwoPhaseActuator
     from suspension.vehicle.response import steady_state
     from suspension.vehicle.road import SumOfSines
@@ -380,7 +380,7 @@ def test_rows_have_the_issue_fields_and_limits():
 def test_cli_json():
     from suspension.__main__ import COMMANDS
 
-    assert COMMANDS["control"][0] == "suspension.vehicle.control"
+    assert COMMANDS["control"][0] == "suspension.system.control"
     out = json.loads(C.main(as_json=True))
     assert len(out) == len(C.CONTROLLERS) * len(C.CLASSES) * len(C.SPEEDS_KMH)
     assert all(tuple(r) == C.ROW_FIELDS for r in out)
@@ -409,8 +409,8 @@ def test_cli_json():
     (lambda: C.table_rows(classes=()), "rows"),
     (lambda: drive_power(DRIVE, np.arange(4), np.ones(4), np.ones(4), np.ones(4)), "arrays"),
     (lambda: hysteresis_frequency(np.nan, DRIVE), "voltage"),
-    (lambda: __import__("suspension.vehicle.control_hinf", fromlist=["hinf"]).hinf([1]), "params"),
-    (lambda: __import__("suspension.vehicle.control_benchmark", fromlist=["design"]).design(1.5), "beta"),
+    (lambda: __import__("suspension.system.control_hinf", fromlist=["hinf"]).hinf([1]), "params"),
+    (lambda: __import__("suspension.system.control_benchmark", fromlist=["design"]).design(1.5), "beta"),
     (lambda: C.controller("hinf", beta=0.0), "beta"),
     (lambda: C.pareto("C", 72, skyhook_gains=range(300)), "200"),
 ])
@@ -426,7 +426,7 @@ def test_unstable_law_is_refused_not_evaluated():
 
 
 def test_hinf_beta_out_of_range():
-    from suspension.vehicle.control_hinf import weights
+    from suspension.system.control_hinf import weights
 
     for b in (0.0, 1.0, -0.2, float("nan")):
         with pytest.raises(ValueError, match="beta"):
@@ -439,7 +439,7 @@ def test_hinf_beta_out_of_range():
 def test_unsaturated_integration_reproduces_the_exact_phasor_result():
     """solve_ivp on the closed-loop matrices from the exact periodic state against the frequency-domain
     metrics: a check of both (a wrong initial state or a wrong B shows as a transient)."""
-    from suspension.vehicle.control_saturation import simulate_saturated
+    from suspension.system.control_saturation import simulate_saturated
 
     road = iso8608_road("C", 110 / 3.6, count=200)
     for name in ("skyhook", "lqr"):
@@ -455,7 +455,7 @@ def test_force_range_is_the_voltage_limit_of_the_commutated_phases():
     """At the bounds of force_range the phase voltage R i + e + L di/dt of the sin/cos commutated phases,
     evaluated numerically over an electrical cycle, reaches the usable bus exactly."""
     from suspension.drive.losses import DEVICES
-    from suspension.vehicle.control_saturation import force_range
+    from suspension.system.control_saturation import force_range
 
     ub = DRIVE.bus_voltage - 2 * DEVICES["igbt"].v0
     for v in (0.0, 0.6, -1.1):
@@ -474,7 +474,7 @@ def test_force_range_is_the_voltage_limit_of_the_commutated_phases():
 
 
 def test_saturation_clips_on_class_d_at_130():
-    from suspension.vehicle.control_saturation import simulate_saturated
+    from suspension.system.control_saturation import simulate_saturated
 
     road = iso8608_road("D", 130 / 3.6, count=200)
     sim = simulate_saturated(C.controller("lqr"), road, rate=1000.0)

@@ -6,9 +6,9 @@ import math
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from suspension.vehicle import control as C
-from suspension.vehicle.control_laws import closed_loop, hybrid, is_stable, skyhook
-from suspension.vehicle.control_lqr import LQRWeights, lqr
+from suspension.system import control as C
+from suspension.system.control_laws import closed_loop, hybrid, is_stable, skyhook
+from suspension.system.control_lqr import LQRWeights, lqr
 from suspension.vehicle.quarter_car import TABLE_I
 
 REACHED = {"valid": 0, "computed": 0}

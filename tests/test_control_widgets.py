@@ -8,7 +8,7 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 import pytest
 
-from suspension.vehicle.control import CONTROLLERS
+from suspension.system.control import CONTROLLERS
 from suspension.views.controls import find_sliders
 
 

@@ -268,7 +268,7 @@ def test_duty_view_refuses_bad_input_with_a_message():
             s.value = v
     out = [x for x in view.children if isinstance(x, w.Output)][0]
     assert not any("Traceback" in str(o) for o in out.outputs)
-    from suspension.machine.thermal_duty import force_at_current_density, road_duty
+    from suspension.system.thermal_duty import force_at_current_density, road_duty
     with pytest.raises(ValueError, match="road_class"):
         road_duty("E", 50.0)
     with pytest.raises(ValueError, match="current_density"):

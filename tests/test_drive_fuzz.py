@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from suspension import table_iii_road
-from suspension.drive.closed_loop import simulate_loop
+from suspension.system.closed_loop import simulate_loop
 from suspension.drive.converter import (HysteresisBridge, TwoPhaseActuator, electrical_angle, max_switching_frequency,
                                         phase_references, simulate_drive, simulate_fixed_step, switching_frequency)
 from suspension.drive.losses import DEVICES, bridge_loss

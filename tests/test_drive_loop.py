@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from suspension import table_ii_road, table_iii_road
-from suspension.drive.closed_loop import DCLink, simulate_loop, simulate_loop_fixed_step
+from suspension.system.closed_loop import DCLink, simulate_loop, simulate_loop_fixed_step
 from suspension.drive.converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
 from suspension.drive.losses import DEVICES
 

@@ -10,7 +10,7 @@ import sys
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1] / "suspension"
-PHYSICS = ("vehicle", "machine", "drive", "rig")
+PHYSICS = ("vehicle", "machine", "drive", "rig", "system")
 LOOSE_ALLOWED = 6
 
 

@@ -40,7 +40,7 @@ def truncated_copy(dest: Path) -> Path:
     stays fast."""
     nb = json.loads(CHAPTER.read_text(encoding="utf-8"))
     compared = [i for i, c in enumerate(nb["cells"]) if is_compared(c)]
-    assert len(compared) >= N_COMPARED, f"{CHAPTER.name} has fewer than {N_COMPARED} cells marked # NBVAL_CHECK_OUTPUT"
+    assert len(compared) >= N_COMPARED, f"{CHAPTER.name} has fewer than {N_COMPARED} cells tagged nbval-check-output"
     nb["cells"] = nb["cells"][: compared[N_COMPARED - 1] + 1]
     path = dest / CHAPTER.name
     path.write_text(nbformat.writes(nbformat.from_dict(nb)) + "\n", encoding="utf-8")

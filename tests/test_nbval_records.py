@@ -1,7 +1,7 @@
 """The chapters' stored outputs are exactly what nbval compares, in the form ``make record`` writes.
 
 Static checks of the notebook files (nothing is executed; ``make test-notebooks`` does the comparison):
-each chapter has at least three compared cells (first line ``# NBVAL_CHECK_OUTPUT``) whose outputs are
+each chapter has at least three compared cells (tagged ``nbval-check-output``) whose outputs are
 stored with an execution count (nbval silently skips a compared cell stored without one) and are plain
 text; every other cell is stored without outputs; no execution timing, widget state, progress bar or
 memory address is stored. When this fails after a chapter changed, run ``make record`` and review the
@@ -37,7 +37,7 @@ def test_each_chapter_has_enough_compared_cells(chapter):
     path, _, nb = chapter
     compared = [c.get("id") for c in nb["cells"] if is_compared(c)]
     assert len(compared) >= MIN_COMPARED, (
-        f"{path.name}: {len(compared)} cells marked # NBVAL_CHECK_OUTPUT ({compared}); "
+        f"{path.name}: {len(compared)} cells tagged nbval-check-output ({compared}); "
         f"at least {MIN_COMPARED} key-result cells must be compared")
 
 

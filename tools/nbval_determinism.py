@@ -1,6 +1,6 @@
 """Execute each chapter twice and show every output that differs between the two runs.
 
-By default only the outputs nbval compares (cells marked ``# NBVAL_CHECK_OUTPUT``) are diffed, in
+By default only the outputs nbval compares (cells tagged ``nbval-check-output``) are diffed, in
 nbval's environment (``MPLBACKEND=Agg``): they must be identical, or ``make record`` would store noise
 and nbval would fail at random. ``--all`` diffs every cell in the book's environment (inline figures):
 text and HTML line by line, images by content hash, SVG line by line (random ids show), and each

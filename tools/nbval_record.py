@@ -3,8 +3,8 @@
 For each chapter this executes the notebook (nbclient, the venv's kernel, in the chapter's folder,
 ``MPLBACKEND=Agg`` as ``make test-notebooks`` runs it) and writes back into the notebook file
 
-* the outputs and execution count of every cell that ``pytest --nbval-lax`` compares (first line
-  ``# NBVAL_CHECK_OUTPUT``; nbval skips a cell whose stored execution count is empty, so it is kept);
+* the outputs and execution count of every cell that ``pytest --nbval-lax`` compares (tagged
+  ``nbval-check-output``; nbval skips a cell whose stored execution count is empty, so it is kept);
 * no output and no execution count in every other cell; no execution timing in cell metadata and no
   widget state in the notebook metadata. Everything else (sources, ids, tags, captions) is untouched.
 

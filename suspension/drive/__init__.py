@@ -1,18 +1,14 @@
 """The drive: the two-phase actuator as an electrical load, the IGBT H-bridges with hysteresis current
-control (paper eqs 24-27, Fig. 14), the closed loop of paper Fig. 5 on the quarter car (a compiled event
-loop), the semiconductors' losses, the DC link, the voltage budget and the current-loop bandwidth."""
+control (paper eqs 24-27, Fig. 14), the semiconductors' losses, the DC link, the voltage budget and the current-loop bandwidth."""
 
 from .converter import (DriveResult, HysteresisBridge, TwoPhaseActuator, drive_summary, max_switching_frequency,
                         simulate_drive, simulate_fixed_step, switching_frequency)
-from .closed_loop import (DCLink, LoopResult, compare_on_roads, compare_with_ideal, simulate_loop,
-                          simulate_loop_fixed_step)
 from .losses import DEVICES, Device, bridge_loss, conduction_loss, switching_loss, voltage_drop
 from .budget import current_bandwidth, ripple_body_acceleration, ripple_force_amplitude, voltage_budget
 
 __all__ = [
     "DriveResult", "HysteresisBridge", "TwoPhaseActuator", "drive_summary", "max_switching_frequency",
     "simulate_drive", "simulate_fixed_step", "switching_frequency",
-    "DCLink", "LoopResult", "compare_on_roads", "compare_with_ideal", "simulate_loop", "simulate_loop_fixed_step",
     "DEVICES", "Device", "bridge_loss", "conduction_loss", "switching_loss", "voltage_drop",
     "current_bandwidth", "ripple_body_acceleration", "ripple_force_amplitude", "voltage_budget",
 ]

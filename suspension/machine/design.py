@@ -625,22 +625,15 @@ def continuous_rating(d: Design, ambient: float = AMBIENT, f_max: float = 5000.0
 
 STUDY_FILE = "design_study.json"
 """The light study as computed by :func:`design_study` (written by ``bench/design_bench.py --record``)."""
-_SOURCES = ("design.py", "design_topology.py", "design_fea.py", "thermal.py", "thermal_materials.py", "thermal_fea.py",
-            "thermal_duty.py", "fem.py", "fem_discrete.py", "sizing.py", "magnets.py", "actuator_fea.py")
+MODEL_VERSION = "771b579fc6610ba3"
+"""Version of the models the stored study rests on (design, field models, thermal network, materials, FEA,
+sizing, magnets, the magnet catalogue). A developer changes it on purpose when a change alters what the study
+computes, then re-records the study with ``python bench/design_bench.py --record``."""
 
 
 def fingerprint() -> str:
-    """SHA-256 of every module the study depends on (design, field models, network, materials, FEA, sizing, magnets)
-    and the magnet catalogue: any change to them makes the stored study stale."""
-    import hashlib
-    from pathlib import Path
-
-    h = hashlib.sha256()
-    here = Path(__file__).parent
-    for name in _SOURCES:
-        h.update((here / name).read_bytes())
-    h.update((here.parent / "data" / "magnet_grades.csv").read_bytes())
-    return h.hexdigest()[:16]
+    """The model version the stored study must carry to be current (:data:`MODEL_VERSION`)."""
+    return MODEL_VERSION
 
 
 def _design_from(d: dict) -> Design:

@@ -1,6 +1,6 @@
 """Figures of the control chapter: the MathWorks benchmark, the controllers on a random road and the
-comfort–energy trade-off. Every function draws numbers computed by :mod:`suspension.vehicle.control`
-and :mod:`suspension.vehicle.control_benchmark`; units are in every axis label."""
+comfort–energy trade-off. Every function draws numbers computed by :mod:`suspension.system.control`
+and :mod:`suspension.system.control_benchmark`; units are in every axis label."""
 
 from __future__ import annotations
 
@@ -29,7 +29,7 @@ BENCH_STYLE = {
 
 def plot_benchmark_gains(gains: dict, axes=None):
     """Road → body acceleration and road → suspension deflection, open loop and the three β designs
-    (:func:`suspension.vehicle.control_benchmark.gains`)."""
+    (:func:`suspension.system.control_benchmark.gains`)."""
     if axes is None:
         _, axes = style.figure(1, 2, size="row2")
     w = gains["omega"]["rad/s"]
@@ -51,7 +51,7 @@ def plot_benchmark_gains(gains: dict, axes=None):
 
 
 def plot_bump(responses: dict, axes=None):
-    """Bump responses (:func:`suspension.vehicle.control_benchmark.bump_response` per design): body travel,
+    """Bump responses (:func:`suspension.system.control_benchmark.bump_response` per design): body travel,
     body acceleration, suspension deflection and actuator force against time."""
     if axes is None:
         _, axes = style.figure(2, 2, size="tall", sharex=True)
@@ -74,7 +74,7 @@ def plot_bump(responses: dict, axes=None):
 
 
 def plot_comparison(df, axes=None):
-    """Bars of comfort, road holding, travel and energy per controller (:func:`suspension.vehicle.control.comparison`)."""
+    """Bars of comfort, road holding, travel and energy per controller (:func:`suspension.system.control.comparison`)."""
     if axes is None:
         _, axes = style.figure(2, 2, size="tall")
     axes = np.asarray(axes).ravel()
@@ -92,7 +92,7 @@ def plot_comparison(df, axes=None):
 
 
 def plot_pareto(rows: list[dict], cost: dict | None = None, ax=None):
-    """Comfort ``a_w`` against the mean battery power of a :func:`suspension.vehicle.control.pareto` sweep;
+    """Comfort ``a_w`` against the mean battery power of a :func:`suspension.system.control.pareto` sweep;
     the non-dominated designs joined, the paper's skyhook and its better alternatives marked."""
     if ax is None:
         _, ax = style.figure(size="wide")
@@ -121,7 +121,7 @@ def plot_pareto(rows: list[dict], cost: dict | None = None, ax=None):
 
 
 def plot_spectra(curves: dict, ax=None):
-    """Weighted body-acceleration amplitude per road line (:func:`suspension.vehicle.control.spectra`) for
+    """Weighted body-acceleration amplitude per road line (:func:`suspension.system.control.spectra`) for
     several controllers, keyed by controller name."""
     if ax is None:
         _, ax = style.figure(size="wide")

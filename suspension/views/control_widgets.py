@@ -10,8 +10,8 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 from IPython.display import display
 
-from ..vehicle.control import CONTROLLERS, controller, evaluate, spectra
-from ..vehicle.control_lqr import LQRWeights
+from ..system.control import CONTROLLERS, controller, evaluate, spectra
+from ..system.control_lqr import LQRWeights
 from ..vehicle.road import iso8608_road
 from . import style
 from .controls import columns, guarded, slider
@@ -32,7 +32,7 @@ def _options(name: str, gain: float | None, tyre_scale: float | None, beta: floa
 
 
 def numbers_html(rows: dict[str, dict]) -> str:
-    """Metrics of :func:`suspension.vehicle.control.evaluate` per controller as a small HTML table (units in headers)."""
+    """Metrics of :func:`suspension.system.control.evaluate` per controller as a small HTML table (units in headers)."""
     head = ("<tr><th style='text-align:left'>controller</th><th>a_w (m/s²)</th><th>travel RMS (mm)</th>"
             "<th>tyre load RMS (N)</th><th>force RMS (N)</th><th>battery (W)</th><th>within limits</th></tr>")
     body = ""
@@ -48,7 +48,7 @@ def render_controller(name: str = "skyhook", speed_kmh: float = 72.0, road_class
                       gain: float | None = None, tyre_scale: float | None = None, beta: float | None = None):
     """One controller against the passive car on an ISO 8608 road: figure and HTML numbers.
 
-    ``name`` one of :data:`suspension.vehicle.control.CONTROLLERS`; ``speed_kmh`` km/h; ``gain`` (N·s/m,
+    ``name`` one of :data:`suspension.system.control.CONTROLLERS`; ``speed_kmh`` km/h; ``gain`` (N·s/m,
     skyhook/groundhook/hybrid), ``tyre_scale`` (N, LQR tyre-load weight 1/scale²), ``beta`` (H∞).
     """
     road = iso8608_road(road_class, float(speed_kmh) / 3.6)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..drive.closed_loop import LoopResult
+from ..system.closed_loop import LoopResult
 from ..drive.converter import (DriveResult, HysteresisBridge, TwoPhaseActuator, max_switching_frequency,
                                simulate_drive, switching_frequency)
 from ..vehicle.response import Response

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 
 from ..machine.design import AMBIENT
 from ..machine.thermal import COOLINGS
-from ..machine.thermal_duty import (ROAD_CLASSES, force_at_current_density, prototype_corrected, road_duty,
+from ..system.thermal_duty import (ROAD_CLASSES, force_at_current_density, prototype_corrected, road_duty,
                                     temperature_curve, under_duty)
 from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
 from . import style

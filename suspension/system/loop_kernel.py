@@ -1,7 +1,7 @@
 """Compiled (numba) event loop of the closed loop of paper Fig. 5, with the commutation angle exact.
 
 The state ``y`` holds the loop's state ``x = [z_s, z_u, ż_s, ż_u, i_A, i_B, w…]`` (see
-:mod:`suspension.drive.closed_loop`), the DC link (battery-branch current ``i_bat`` (A) and
+:mod:`suspension.system.closed_loop`), the DC link (battery-branch current ``i_bat`` (A) and
 capacitor voltage ``v_C`` (V)) and running integrals (quadratures, SI units) of the energies:
 
 ====  ==========================================================================

@@ -7,7 +7,7 @@ Every controller here is a linear system from a *measurement vector*
 
 to the actuator's force reference ``F*`` (N): ``ẋ_k = A_k x_k + B_k m``, ``F* = C_k x_k + D_k m``.
 A static force law (skyhook, groundhook, LQR state feedback) has no state and only ``D_k``; the
-H∞ controllers of :mod:`suspension.vehicle.control_hinf` have states. ``F`` is the force the
+H∞ controllers of :mod:`suspension.system.control_hinf` have states. ``F`` is the force the
 actuator actually produces (a controller that measures body acceleration needs it).
 
 The actuator follows its reference through the current loop of the drive, modelled as a first
@@ -35,7 +35,7 @@ import math
 import numpy as np
 
 from .._validate import finite, non_negative, positive
-from .quarter_car import TABLE_I, QuarterCar, StateSpace, state_space
+from ..vehicle.quarter_car import TABLE_I, QuarterCar, StateSpace, state_space
 
 MEASUREMENTS = ("z_s", "z_u", "v_s", "v_u", "z_r", "F")
 """Signals a controller may use, in the order of its input vector ``m``."""

@@ -5,7 +5,7 @@ State ``x = [z_s, z_u, ż_s, ż_u, i_A, i_B, w…]`` with two road-oscillator st
 (``ẇ1 = w2``, ``ẇ2 = -ω² w1``, ``z_r = Σ w1``).
 
 :func:`simulate_loop` (default ``method="compiled"``) runs the compiled event loop of
-:mod:`suspension.drive.loop_kernel`: between two switchings the loop is a smooth ODE with the
+:mod:`suspension.system.loop_kernel`: between two switchings the loop is a smooth ODE with the
 commutation angle ``θ = π(z_s - z_u)/τ + π/2`` following the state continuously, integrated by
 RK4 with steps of at most ``max_step`` (5 µs), and each band crossing is located by a bracketed
 Newton iteration. ``method="held-theta"`` is the earlier pure-numpy algorithm: θ held over each
@@ -32,8 +32,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._validate import positive, choice
-from .converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
-from .losses import Device, switching_loss
+from ..drive.converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
+from ..drive.losses import Device, switching_loss
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, force_law, state_space
 from ..vehicle.road import Road, as_sum
 
@@ -90,7 +90,7 @@ class LoopResult:
     battery_intervals: np.ndarray | None = None
     """DC-side energy of each interval between switchings, ``∫(u_A i_A + u_B i_B) dt`` (J), when known."""
     quadratures: dict | None = None
-    """Running integrals over the whole run (compiled path; see :mod:`suspension.drive.loop_kernel`)."""
+    """Running integrals over the whole run (compiled path; see :mod:`suspension.system.loop_kernel`)."""
     switch_currents: tuple[np.ndarray, np.ndarray] | None = None
     """Phase current at each switching instant, A (compiled path)."""
     i_bat: np.ndarray | None = None

@@ -1,11 +1,11 @@
 """Energy of the drive on the paper's roads with device losses and the DC link, as tables (SI units).
 
-:func:`drive_energy` runs the closed loop (:func:`suspension.drive.closed_loop.simulate_loop`) twice on
+:func:`drive_energy` runs the closed loop (:func:`suspension.system.closed_loop.simulate_loop`) twice on
 a road from rest: once with lossless switches and once with the IGBTs' on-state drops acting in the
 circuit (:data:`suspension.drive.losses.DEVICES`), and returns mean powers over the run. The
 MOSFET figures are computed from the lossless run's current integrals (their drops are a fraction of
 a volt and barely change the currents). :func:`comparison_frame` renames the keys of
-:func:`suspension.drive.closed_loop.compare_with_ideal` for display, with units.
+:func:`suspension.system.closed_loop.compare_with_ideal` for display, with units.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import pandas as pd
 
 from .._validate import positive
 from .closed_loop import DCLink, simulate_loop
-from .losses import DEVICES
+from ..drive.losses import DEVICES
 
 LABELS = {
     "rms_force_drive_N": "RMS force, drive (N)", "rms_force_ideal_N": "RMS force, ideal (N)",
@@ -30,7 +30,7 @@ LABELS = {
 
 
 def comparison_frame(comparisons: dict[str, dict[str, float]]) -> pd.DataFrame:
-    """:func:`suspension.drive.closed_loop.compare_on_roads`' result as a table: roads in columns, readable rows."""
+    """:func:`suspension.system.closed_loop.compare_on_roads`' result as a table: roads in columns, readable rows."""
     df = pd.DataFrame(comparisons)
     return df.rename(index=LABELS)
 

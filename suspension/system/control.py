@@ -5,17 +5,17 @@ The paper drives its actuator with one law, skyhook with ``C`` = 3000 N·s/m (pa
 reports no energy. This module puts the field's usual laws on the same quarter car (Table I) with
 the real actuator and drive of the earlier chapters:
 
-* the laws — :mod:`suspension.vehicle.control_laws` (passive, skyhook, groundhook, hybrid),
-  :mod:`suspension.vehicle.control_lqr` (LQR), :mod:`suspension.vehicle.control_hinf` (H∞);
+* the laws — :mod:`suspension.system.control_laws` (passive, skyhook, groundhook, hybrid),
+  :mod:`suspension.system.control_lqr` (LQR), :mod:`suspension.system.control_hinf` (H∞);
 * the actuator — force reference through the current loop (first-order lag at the drive's
   bandwidth), limits of the sized prototype: rated (RMS) force, stroke and bus voltage;
 * the metrics — exact for these linear loops: phasors of every output over the ISO 8608 road's
   lines, RMS by Parseval, one period synthesised by inverse FFT for peaks and for the drive's
-  power (:mod:`suspension.vehicle.control_energy`);
+  power (:mod:`suspension.system.control_energy`);
 * ISO 2631-1 ``W_k``-weighted RMS body acceleration ``a_w``;
 * beyond the drive's voltage limit the loop is not linear any more:
-  :mod:`suspension.vehicle.control_saturation` integrates it in time with the voltage-limited force;
-* the MathWorks H∞ benchmark is reproduced in :mod:`suspension.vehicle.control_benchmark`.
+  :mod:`suspension.system.control_saturation` integrates it in time with the voltage-limited force;
+* the MathWorks H∞ benchmark is reproduced in :mod:`suspension.system.control_benchmark`.
 
 The mean *mechanical* power on a white-velocity road is the same for every law
 (:func:`road_power`); the electrical bill differs only by the copper and semiconductor losses.
@@ -32,14 +32,14 @@ import math
 import numpy as np
 
 from .._validate import choice, positive
-from .comfort import weighting_gain
+from ..vehicle.comfort import weighting_gain
 from .control_energy import Drive, drive_power
 from .control_laws import (Controller, closed_loop, frequency_responses, groundhook, hybrid, is_stable, passive,
                            skyhook)
 from .control_lqr import LQRWeights, lqr
-from .quarter_car import TABLE_I, QuarterCar
-from .ride import synthesize
-from .road import ISO8608_CLASSES, RandomRoad, iso8608_road
+from ..vehicle.quarter_car import TABLE_I, QuarterCar
+from ..vehicle.ride import synthesize
+from ..vehicle.road import ISO8608_CLASSES, RandomRoad, iso8608_road
 
 CONTROLLERS = ("passive", "skyhook", "groundhook", "hybrid", "lqr", "hinf")
 """Names accepted by :func:`controller`."""
@@ -55,7 +55,7 @@ def controller(name: str, params: QuarterCar = TABLE_I, drive: Drive | None = No
     """A controller by name (:data:`CONTROLLERS`) with its default (or given) gains.
 
     Options: ``gain`` (N·s/m) for skyhook, groundhook, hybrid; ``alpha`` for hybrid; ``weights``
-    (:class:`~suspension.vehicle.control_lqr.LQRWeights`) for lqr; ``beta`` for hinf (designed at the
+    (:class:`~suspension.system.control_lqr.LQRWeights`) for lqr; ``beta`` for hinf (designed at the
     drive's current-loop bandwidth).
     """
     choice("controller", name, CONTROLLERS)
@@ -114,11 +114,11 @@ def evaluate(ctrl: Controller, road: RandomRoad, params: QuarterCar = TABLE_I, d
     dict
         ``a_w`` (m/s², ISO 2631-1 W_k), ``a_rms`` (m/s²), ``travel_rms``/``stroke`` (m, RMS and
         peak-to-peak deflection), ``tyre_load_rms`` (N), ``force_rms``/``force_peak`` (N),
-        ``velocity_peak`` (m/s), the powers of :func:`~suspension.vehicle.control_energy.drive_power` (W)
+        ``velocity_peak`` (m/s), the powers of :func:`~suspension.system.control_energy.drive_power` (W)
         under ``power``, ``stable`` and ``within_limits`` (bool) with ``limits`` naming any violated.
     """
     if not isinstance(ctrl, Controller):
-        raise ValueError("ctrl must be a Controller (see suspension.vehicle.control.controller)")
+        raise ValueError("ctrl must be a Controller (see suspension.system.control.controller)")
     if not isinstance(road, RandomRoad):
         raise ValueError("road must be a RandomRoad (see suspension.vehicle.road.iso8608_road)")
     drive = default_drive() if drive is None else drive
@@ -229,7 +229,7 @@ def road_power(road_class: str, speed_kmh: float, params: QuarterCar = TABLE_I) 
     must absorb exactly this mean power: the *mechanical* energy bill is the same for every controller.
     """
     choice("road_class", road_class, ISO8608_CLASSES)
-    from .road import ISO8608_N0
+    from ..vehicle.road import ISO8608_N0
 
     V = positive("speed_kmh", speed_kmh) / 3.6
     return params.tyre_stiffness * (2 * math.pi * ISO8608_N0) ** 2 * ISO8608_CLASSES[road_class] * V / 4

@@ -4,7 +4,7 @@ MathWorks' Robust Control Toolbox example "Robust Control of an Active Suspensio
 H∞ controllers for a quarter car with ``m_b`` = 300 kg, ``m_w`` = 60 kg, ``b_s`` = 1000 N·s/m,
 ``k_s`` = 16 000 N/m, ``k_t`` = 190 000 N/m and a hydraulic actuator ``1/(s/60 + 1)`` in parallel with
 the spring and damper, for ``β`` = 0.01 (comfort), 0.5 (balanced) and 0.99 (handling); see
-:mod:`suspension.vehicle.control_hinf` for the weights. Here the same problem is built with
+:mod:`suspension.system.control_hinf` for the weights. Here the same problem is built with
 python-control and solved with SLICOT; the functions return what the example plots:
 
 * :func:`designs` — the three controllers and their verified ``γ``;
@@ -29,7 +29,7 @@ from scipy.linalg import expm
 from .._validate import positive
 from .control_hinf import as_controller, generalized_plant, synthesize
 from .control_laws import Controller, closed_loop, frequency_responses, static_law
-from .quarter_car import QuarterCar, StateSpace
+from ..vehicle.quarter_car import QuarterCar, StateSpace
 
 BENCHMARK_CAR = QuarterCar(sprung_mass=300.0, unsprung_mass=60.0, spring_stiffness=16_000.0,
                            tyre_stiffness=190_000.0, damping=1000.0, skyhook_gain=0.0)

@@ -2,7 +2,7 @@
 (SI units: N, m/s, A, V, W, Hz).
 
 Given one period of the actuator force ``F(t)``, its relative speed ``v(t) = ż_s - ż_u`` and the
-deflection ``z_s - z_u`` (from :mod:`suspension.vehicle.control`), the drive of paper Figs 5, 14 and 15
+deflection ``z_s - z_u`` (from :mod:`suspension.system.control`), the drive of paper Figs 5, 14 and 15
 carries:
 
 * phase currents ``i_A = I sin θ``, ``i_B = I cos θ`` with ``I = F/KΦ`` (the ``K = 1/KΦ`` of paper
@@ -94,7 +94,7 @@ class Drive:
 
     @property
     def bandwidth(self) -> float:
-        """Current-loop bandwidth, rad/s (:func:`suspension.vehicle.control_laws.current_loop_bandwidth`)."""
+        """Current-loop bandwidth, rad/s (:func:`suspension.system.control_laws.current_loop_bandwidth`)."""
         from .control_laws import current_loop_bandwidth
 
         return current_loop_bandwidth(self.force_constant, self.inductance, self.bus_voltage, self.rated_force)

@@ -1,6 +1,6 @@
 """The controllers when the drive runs out of voltage: time integration of the saturated loop (SI units).
 
-Inside its limits every loop of :mod:`suspension.vehicle.control` is linear and is solved exactly in the
+Inside its limits every loop of :mod:`suspension.system.control` is linear and is solved exactly in the
 frequency domain. Beyond them it is not: a phase of the drive cannot apply more than the usable bus
 voltage ``U_b``. Without the inductance the steady phase equation ``u = R F/K_Φ + K_Φ v`` would bound the
 force to ``K_Φ(±U_b - K_Φ v)/R``, an interval that slides with the relative speed ``v`` and no longer
@@ -22,11 +22,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .._validate import positive
-from .comfort import weighted_rms_spectral
+from ..vehicle.comfort import weighted_rms_spectral
 from .control_energy import Drive
 from .control_laws import Controller, closed_loop
-from .quarter_car import TABLE_I, QuarterCar
-from .road import RandomRoad
+from ..vehicle.quarter_car import TABLE_I, QuarterCar
+from ..vehicle.road import RandomRoad
 
 MAX_STEPS = 2_000_000
 """Largest number of output samples one simulation may produce (period × rate)."""
@@ -67,7 +67,7 @@ def simulate_saturated(ctrl: Controller, road: RandomRoad, params: QuarterCar = 
         Its period ``1/(Δn V)`` is the simulated time.
     params : QuarterCar
     drive : Drive
-        Default: the prototype's (:func:`suspension.vehicle.control.default_drive`).
+        Default: the prototype's (:func:`suspension.system.control.default_drive`).
     rate : float
         Output samples per second, Hz (200–20 000).
     saturate : bool

@@ -16,8 +16,8 @@ import math
 import numpy as np
 
 from .._validate import choice, finite, positive
-from .design import AMBIENT, Design, continuous_rating, load_study, prototype_design, reevaluate
-from .thermal import COOLINGS
+from ..machine.design import AMBIENT, Design, continuous_rating, load_study, prototype_design, reevaluate
+from ..machine.thermal import COOLINGS
 
 ROAD_CLASSES = ("A", "B", "C", "D")
 
@@ -134,10 +134,10 @@ def exposure_minutes(design: Design, rms_force: float, cooling: str, ambient: fl
     """Minutes from a cold start (ambient) until the mean winding (class - 10 K) or the magnet limit is reached at
     ``rms_force`` (N), by the network's transient; ``math.inf`` if the steady state keeps every limit. The loss is
     held at the hot magnets' force constant (conservative: cold magnets need less current)."""
-    from .design import thermal_geometry
-    from .thermal import COOLING_PRESETS, transient
-    from .thermal_materials import HOT_SPOT_ALLOWANCE
-    from .magnets import grade
+    from ..machine.design import thermal_geometry
+    from ..machine.thermal import COOLING_PRESETS, transient
+    from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
+    from ..machine.magnets import grade
 
     d = under_duty(design, rms_force, 1.2, cooling, ambient)
     if d.winding_temperature < 400 and max(d.constraints[2:5]) <= 0:

@@ -31,7 +31,7 @@ import numpy as np
 
 from .._validate import finite, positive
 from .control_laws import Controller
-from .quarter_car import TABLE_I, QuarterCar, state_space
+from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 
 ROAD_WEIGHT = 0.07
 SD_NOISE = 0.01
@@ -175,7 +175,7 @@ def synthesize(P, nmeas: int = 2, ncon: int = 1, rtol: float = 1e-3, gamma_max: 
 
 def as_controller(result: HinfResult, params: QuarterCar, plant_kind: str, inner_damping: float = 0.0,
                   name: str = "hinf", description: str = "") -> Controller:
-    """The H∞ controller as a :class:`~suspension.vehicle.control_laws.Controller` (output in N).
+    """The H∞ controller as a :class:`~suspension.system.control_laws.Controller` (output in N).
 
     Its inputs are the measurement vector ``m = [z_s, z_u, ż_s, ż_u, z_r, F]``: ``sd = z_s - z_u`` and
     ``ab = a_s`` (which contains ``F``); the inner damping is added to ``D``.
@@ -199,7 +199,7 @@ def hinf(params: QuarterCar = TABLE_I, beta: float = 0.5, bandwidth: float | Non
 
     The example's weights (``β``, see the module docstring) on the Table I quarter car; the actuator
     lag is the drive's current loop (``bandwidth`` rad/s, default
-    :attr:`suspension.vehicle.control_energy.Drive.bandwidth` of the prototype) and the drive adds
+    :attr:`suspension.system.control_energy.Drive.bandwidth` of the prototype) and the drive adds
     ``inner_damping`` (default ``b_s`` of Table I) in an inner loop, as force law (6) does. *Design*.
     """
     from .control_energy import Drive

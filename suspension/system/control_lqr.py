@@ -16,7 +16,7 @@ with body acceleration ``a_s`` (m/s²), suspension travel, dynamic tyre load ``F
 Fuller et al. 2021); the tests check it against :func:`scipy.linalg.solve_continuous_are`.
 The state feedback assumes every state is measured (the tyre deflection ``z_u - z_r`` in practice
 comes from an observer); the actuator lag is not in the design model and is added when the loop is
-closed (:func:`suspension.vehicle.control_laws.closed_loop`).
+closed (:func:`suspension.system.control_laws.closed_loop`).
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ from scipy.linalg import solve_continuous_lyapunov
 
 from .._validate import non_negative, positive
 from .control_laws import Controller, static_law
-from .quarter_car import TABLE_I, QuarterCar, state_space
+from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 
 DESIGN_STATES = ("z_s - z_u", "z_u - z_r", "v_s", "v_u")
 
@@ -131,7 +131,7 @@ def lqr_design(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeights())
 
 
 def lqr(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeights()) -> Controller:
-    """The LQR state feedback as a :class:`~suspension.vehicle.control_laws.Controller`, ``F* = -K x'`` (N)."""
+    """The LQR state feedback as a :class:`~suspension.system.control_laws.Controller`, ``F* = -K x'`` (N)."""
     d = lqr_design(params, weights)
     Dx = -d.K[0] @ _T
     Dr = float(-d.K[0] @ _T_R)
