@@ -12,7 +12,7 @@ import importlib
 import sys
 
 COMMANDS = {
-    "reproduce": ("suspension.reproduce", "print the paper's numbers beside ours"),
+    "reproduce": ("suspension.report.reproduce", "print the paper's numbers beside ours"),
     "design": ("suspension.machine.design", "print the lightest actuator per cooling beside the prototype"),
     "control": ("suspension.system.control", "print the controllers' comfort, travel, tyre load and energy"),
 }

@@ -1,4 +1,4 @@
-"""The package's shape (issue 10): domain subpackages, views apart, physics free of drawing libraries."""
+"""The package's shape: domain subpackages, a report layer, views apart; physics and reports free of drawing libraries."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1] / "suspension"
 PHYSICS = ("vehicle", "machine", "drive", "rig", "system")
+NO_DRAWING = (*PHYSICS, "report")
 LOOSE_ALLOWED = 6
 
 
@@ -18,12 +19,12 @@ def _modules(sub: str) -> list[str]:
     return sorted(f"suspension.{sub}.{p.stem}" for p in (ROOT / sub).glob("*.py") if p.stem != "__init__")
 
 
-PHYSICS_MODULES = ["suspension", "suspension.paper", "suspension.reproduce", "suspension._validate"] + [
-    m for sub in PHYSICS for m in [f"suspension.{sub}", *_modules(sub)]]
+PHYSICS_MODULES = ["suspension", "suspension.paper", "suspension._validate"] + [
+    m for sub in NO_DRAWING for m in [f"suspension.{sub}", *_modules(sub)]]
 
 
 def test_subpackages_exist_and_say_their_job():
-    for sub in (*PHYSICS, "views"):
+    for sub in (*NO_DRAWING, "views"):
         init = ROOT / sub / "__init__.py"
         assert init.exists(), sub
         doc = ast.get_docstring(ast.parse(init.read_text()))
@@ -35,7 +36,7 @@ def test_few_loose_modules_at_the_top():
     assert len(loose) <= LOOSE_ALLOWED, loose
 
 
-@pytest.mark.parametrize("sub", PHYSICS)
+@pytest.mark.parametrize("sub", NO_DRAWING)
 def test_physics_never_imports_views(sub):
     for path in (ROOT / sub).glob("*.py"):
         tree = ast.parse(path.read_text())
@@ -54,7 +55,8 @@ def test_every_public_name_has_one_home():
     """No compatibility shims: the old flat module paths are gone."""
     for old in ("quarter_car", "road", "response", "requirements", "comfort", "ride", "magnets", "sizing", "fem",
                 "actuator_fea", "converter", "closed_loop", "workbench", "spectrum", "plots", "widgets",
-                "design_widgets", "diagrams", "fem_plots", "comfort_plots", "converter_plots", "workbench_plots"):
+                "design_widgets", "diagrams", "fem_plots", "comfort_plots", "converter_plots", "workbench_plots",
+                "reproduce"):
         assert not (ROOT / f"{old}.py").exists(), old
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from suspension.vehicle.requirements import paper_rows, worst_deviation
+from suspension.report.vehicle import requirements_rows, worst_deviation
 from suspension.views import prose
 
 ROWS = [
@@ -24,7 +24,7 @@ def test_worst_deviation_is_the_largest_magnitude_in_percent():
 
 
 def test_worst_deviation_on_the_report_matches_the_rows():
-    rows = paper_rows()
+    rows = requirements_rows()
     sel = [abs(r["deviation"]) for r in rows if r["table"] == "III" and r["quantity"] == "rms_force"
            and r["window"] == "start-up"]
     assert worst_deviation(rows, "III", "rms_force") == pytest.approx(100 * max(sel))

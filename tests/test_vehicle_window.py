@@ -1,4 +1,4 @@
-"""How well paper Table III identifies the start-up window (issue 11): the sweep, its minima, the
+"""How well paper Table III identifies the start-up window : the sweep, its minima, the
 consistent range, and the alternative readings. Reproduction checks, tolerances set by the basis
 (the window is *fitted*: these tests check the fit's landscape, never the fitted value against itself)."""
 
@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from suspension import paper
-from suspension.vehicle.requirements import (START_UP_DURATION, alternative_readings, printing_noise, paper_rows,
+from suspension.vehicle.requirements import (START_UP_DURATION, alternative_readings, printing_noise,
                                              table_iii_rms_deviation, window_identifiability, window_sweep)
+from suspension.report.vehicle import requirements_rows
 from suspension.vehicle.road import table_iii_road
 
 
@@ -66,14 +67,14 @@ def test_alternative_readings():
 
 
 def test_fitted_rows_carry_the_consistent_range():
-    rows = [r for r in paper_rows() if r["basis"] == "fitted"]
+    rows = [r for r in requirements_rows() if r["basis"] == "fitted"]
     assert rows
     fit = rows[0]["fitted"]
     assert fit["parameter"] == "START_UP_DURATION" and fit["value"] == START_UP_DURATION
     lo, hi = fit["consistent_range"]
     assert lo < START_UP_DURATION < hi
     assert all(r["fitted"] == fit for r in rows)
-    assert {r["basis"] for r in paper_rows() if r["window"] == "steady-state"} == {"predicted"}
+    assert {r["basis"] for r in requirements_rows() if r["window"] == "steady-state"} == {"predicted"}
 
 
 @pytest.mark.parametrize("kw", [dict(lo=2.0, hi=1.0), dict(step=0.0), dict(hi=100.0), dict(threshold=-1.0)])

@@ -9,9 +9,10 @@ from suspension import TABLE_I, frequency_response, state_space
 from suspension.drive.converter import TwoPhaseActuator
 from suspension.vehicle.road import Sine, SumOfSines, drum_road
 from suspension.rig.spectrum import amplitude_spectrum, spectral_peaks
-from suspension.rig.workbench import (EXAMPLE_FILE, generator_damping, generator_impedance_damping, load_for_damping,
-                                  nearest_preferred, read_measurement, simulate_rig, synthetic_measurement,
-                                  write_measurement)
+from suspension.report.rig import workbench_rows
+from suspension.rig.workbench import (EXAMPLE_FILE, generator_damping, generator_impedance_damping,
+                                      lab_winding_resistance, load_for_damping, nearest_preferred, read_measurement,
+                                      simulate_rig, synthetic_measurement, write_measurement)
 
 ACT = TwoPhaseActuator.from_design()
 
@@ -146,13 +147,11 @@ def test_rig_limits():
 
 def test_lab_winding_damping_is_predicted_from_copper_resistivity():
     """Winding at 20 °C instead of 75 °C: R scales with ρ_Cu(T) = ρ20(1 + α(T − 20)), α = 3.93e-3 /K."""
-    from suspension.rig.workbench import lab_winding_resistance, paper_rows
-
     r20 = lab_winding_resistance(ACT.resistance, 20.0)
     assert r20 == pytest.approx(ACT.resistance / (1 + 3.93e-3 * 55), rel=2e-3)
     c20 = generator_damping(ACT.force_constant, r20, 0.39)
     assert 1450 < c20 < 1530  # ≈ 1490 N·s/m: 10 % above the paper's 1350 with a cold winding
-    rows = {r["quantity"]: r for r in paper_rows()}
+    rows = {r["quantity"]: r for r in workbench_rows()}
     assert rows["equivalent_damping_20C"]["basis"] == "predicted"
     assert rows["equivalent_damping_20C"]["computed"] == pytest.approx(c20, rel=1e-6)
     assert rows["load_resistance"]["basis"] == "given" and rows["equivalent_damping"]["basis"] == "design"

@@ -418,30 +418,6 @@ def switching_frequency(supply_voltage: float, band: float, inductance: float, o
     return (U * U - e * e) / (4 * positive("band", band) * positive("inductance", inductance) * U)
 
 
-def phase_frequency(result: DriveResult, phase: int = 0, start: float = 0.0, stop: float | None = None) -> float:
-    """Mean device switching frequency of one bridge over ``[start, stop]`` (s), Hz."""
-    ts = result.switch_times[phase]
-    stop = result.t[-1] if stop is None else stop
-    sel = ts[(ts >= start) & (ts <= stop)]
-    return float((sel.size - 1) / 2 / (sel[-1] - sel[0])) if sel.size > 2 else 0.0
-
-
-def paper_rows() -> list[dict]:
-    """Eq. (25): the largest device switching frequency of the event-driven simulation at the paper's
-    values (U = 50 V, Δi = 0.5 A, L = 5 mH). ``basis`` *predicted*: only the paper's inputs."""
-    from .. import paper
-
-    p = paper.EQ25
-    act = TwoPhaseActuator.from_design(inductance=p["inductance"])
-    r = simulate_drive(act, HysteresisBridge(p["supply_voltage"], p["band"]), force_reference=0.0, speed=0.0,
-                       duration=0.01)
-    f = r.max_device_frequency
-    return [{"table": "eq25", "case": 1, "quantity": "switching_frequency", "unit": "Hz",
-             "paper": p["switching_frequency"], "computed": round(f, 3),
-             "deviation": round(f / p["switching_frequency"] - 1, 6), "window": "event-driven",
-             "basis": "predicted"}]
-
-
 def drive_summary(result: DriveResult, actuator: TwoPhaseActuator, bridge: HysteresisBridge) -> dict[str, float]:
     """The key numbers of a :func:`simulate_drive` run, with their units in the keys: paper eq. (25)'s
     bound, the largest and mean simulated device frequency, the largest tracking error, the RMS

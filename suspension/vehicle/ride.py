@@ -188,18 +188,3 @@ def coverage_frame(sweep, kind: str = "electromagnetic"):
                  "peak force (N)": None, "max velocity (m/s)": t4["peak_velocity_m_s"], "RMS power (W)": t4["rms_power_W"],
                  "a_w at worst speed (m/s²)": None, "within Table IV at every speed": ""})
     return pd.DataFrame(rows).set_index("class")
-
-
-def paper_rows() -> list[dict]:
-    """Table III: reduced-comfort exposure time by the literal reading of ISO 2631 (1985), band by band.
-    ``basis`` *predicted*: the paper's roads and the standard's boundaries, nothing tuned."""
-    from .. import paper
-
-    rows = []
-    for case, (_, e) in table_iii_exposures().items():
-        pub = paper.TABLE_III[case]["comfort_time_h"]
-        rows.append({"table": "III", "case": case, "quantity": "comfort_time", "unit": "h", "paper": round(pub, 5),
-                     "computed": round(e.hours, 6), "deviation": round(e.hours / pub - 1, 6),
-                     "window": "steady-state, ISO 2631" + (" (extrapolated)" if e.extrapolated else ""),
-                     "basis": "predicted"})
-    return rows

@@ -1,0 +1,11 @@
+"""The report layer: reproduction rows, command-line tables and JSON, assembled from the quantities the
+physics returns.
+
+It sits above :mod:`suspension.system` and below :mod:`suspension.views`: a report module imports the
+physics (vehicle, machine, drive, rig, system), turns its results into rows (plain ``dict``s of numbers and
+strings), and formats them with :mod:`.tables`. No physics module formats a table or builds a report row.
+
+* :mod:`.tables` — the shared formatting: :func:`~.tables.format_table` and :func:`~.tables.as_json`;
+* :mod:`.reproduce` — ``python -m suspension reproduce``: the paper's numbers beside ours;
+* :mod:`.vehicle`, :mod:`.drive`, :mod:`.rig` — the reproduction rows of those domains.
+"""

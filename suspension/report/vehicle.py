@@ -1,0 +1,67 @@
+"""Reproduction rows of the vehicle chapters: paper Tables II and III (requirements, both windows) and
+Table III's comfort times (ISO 2631), and the worst deviation of a set of rows."""
+
+from __future__ import annotations
+
+from .. import paper
+from ..vehicle.requirements import START_UP_DURATION, WINDOWS, requirements_for, window_identifiability
+from ..vehicle.ride import table_iii_exposures
+from ..vehicle.road import table_ii_road, table_iii_road
+from .tables import Row
+
+
+def requirements_rows() -> list[Row]:
+    """Rows of the reproduction report for paper Tables II and III, in both windows.
+
+    ``basis``: the steady-state window is *predicted* from the paper's inputs alone; the start-up
+    window's length (:data:`~suspension.vehicle.requirements.START_UP_DURATION`) was *fitted* to
+    Table III's RMS rows. Stroke in mm, velocity m/s, force N, power W (the paper's units).
+    """
+    wf = window_identifiability()
+    fit = {"parameter": "START_UP_DURATION", "value": START_UP_DURATION, "unit": "s",
+           "rows": "Table III rms_force and rms_power, cases 1-3",
+           "consistent_range": list(wf.consistent_range), "consistent_intervals": [list(i) for i in wf.consistent],
+           "minima": [m[0] for m in wf.minima], "threshold": round(wf.threshold, 5),
+           "criterion": "RMS relative deviation of the six rows within the printing noise of the tables"}
+    rows: list[Row] = []
+    cases = [("II", 1, table_ii_road(), paper.TABLE_II)] + [
+        ("III", c, table_iii_road(c), paper.TABLE_III[c]) for c in (1, 2, 3)]
+    for table, case, road, published in cases:
+        for window in WINDOWS:
+            req = requirements_for(road, window).as_dict()
+            for quantity, value in published.items():
+                if quantity not in paper.UNITS:
+                    continue
+                unit, scale = paper.UNITS[quantity]
+                computed = req[quantity] * scale
+                row = {"table": table, "case": case, "quantity": quantity, "unit": unit, "paper": value,
+                       "computed": round(computed, 6), "deviation": round(computed / value - 1.0, 6),
+                       "window": window, "basis": "predicted" if window == "steady-state" else "fitted"}
+                if window == "start-up":
+                    row["fitted"] = fit
+                rows.append(row)
+    return rows
+
+
+def ride_rows() -> list[Row]:
+    """Table III: reduced-comfort exposure time (h) by the literal reading of ISO 2631 (1985), band by band.
+    ``basis`` *predicted*: the paper's roads and the standard's boundaries, nothing tuned."""
+    rows = []
+    for case, (_, e) in table_iii_exposures().items():
+        pub = paper.TABLE_III[case]["comfort_time_h"]
+        rows.append({"table": "III", "case": case, "quantity": "comfort_time", "unit": "h", "paper": round(pub, 5),
+                     "computed": round(e.hours, 6), "deviation": round(e.hours / pub - 1, 6),
+                     "window": "steady-state, ISO 2631" + (" (extrapolated)" if e.extrapolated else ""),
+                     "basis": "predicted"})
+    return rows
+
+
+def worst_deviation(rows: list[Row], table: str, quantity: str, window: str = "start-up",
+                    cases: tuple[int, ...] = (1, 2, 3)) -> float:
+    """The largest |deviation| (%) from the paper among report ``rows`` (as :func:`requirements_rows` returns)
+    of ``table`` and ``quantity`` in ``window`` over ``cases``; ``ValueError`` when no row matches."""
+    devs = [abs(r["deviation"]) for r in rows if r["table"] == table and r["quantity"] == quantity
+            and r["window"] == window and r["case"] in cases and r.get("deviation") is not None]
+    if not devs:
+        raise ValueError(f"no report row for table={table!r}, quantity={quantity!r}, window={window!r}, cases={cases!r}")
+    return 100.0 * max(devs)
