@@ -31,6 +31,16 @@ def test_eq_25_is_the_maximum():
     assert sims[0] > sims[1] > sims[2]
 
 
+def test_switching_frequency_of_a_waveform_is_the_scalar_law_sample_by_sample():
+    e = np.array([[-60.0, -50.0, -20.0], [0.0, 35.0, 50.0]])
+    f = switching_frequency(50, 0.5, 5e-3, e)
+    assert f.shape == e.shape
+    assert f.tolist() == [[switching_frequency(50, 0.5, 5e-3, float(x)) for x in row] for row in e]
+    assert f[1, 0] == 5000.0 and f[0, 0] == f[0, 1] == f[1, 2] == 0.0
+    with pytest.raises(ValueError, match="opposing_voltage"):
+        switching_frequency(50, 0.5, 5e-3, np.array([0.0, np.nan]))
+
+
 def test_event_driven_is_exact_against_fine_fixed_step():
     """Fixed-step switching instants converge to the event-driven ones at first order in dt."""
     kw = dict(force_reference=400.0, speed=0.4, duration=0.003)

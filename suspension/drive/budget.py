@@ -5,7 +5,10 @@ ripple does to the body (SI units).
   speed ``v`` (m/s): back-EMF ``KΦ v``, resistive ``R I``, the semiconductors' drop
   ``2 v_T(I)`` (two devices in the path, :mod:`suspension.drive.losses`), and, for a reference that
   moves, the inductive ``L dI/dt``; against the bus ``U``.
-* :func:`current_bandwidth` — the large-signal bandwidth of a hysteresis current loop: the highest
+* :func:`current_loop_bandwidth_rad_s` — the one bandwidth formula of a hysteresis current loop,
+  ``ω = √(U² − e'²)/(L I)`` at current amplitude ``I`` against an in-phase opposing voltage ``e'``
+  (the control laws' actuator lag uses it at the rated current with ``e' = 0``: ``ω_a = U KΦ/(L F_r)``);
+* :func:`current_bandwidth_hz` — the large-signal bandwidth of a hysteresis current loop: the highest
   frequency ``f`` of a sinusoidal current reference of amplitude ``I`` that the bridge can still
   follow. The phase voltage is the phasor ``u = (R + jωL) I + E + 2v_T``, with the back-EMF
   ``E = KΦ v`` and the device drop in phase with the current (commutation makes them so), and its
@@ -27,6 +30,8 @@ import math
 import numpy as np
 
 from .._validate import finite, positive
+from ..vehicle.quarter_car import TABLE_I, state_space
+from ..vehicle.response import frequency_response
 from .converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
 from .losses import Device, voltage_drop
 
@@ -62,22 +67,40 @@ def voltage_budget(actuator: TwoPhaseActuator, current: float, speed: float, sup
     return out
 
 
-def current_bandwidth(actuator: TwoPhaseActuator, bridge: HysteresisBridge, current: float, speed: float = 0.0,
-                      device: Device | None = None) -> float:
+def current_loop_bandwidth_rad_s(inductance: float, supply_voltage: float, current: float,
+                                 opposing_voltage: float = 0.0) -> float:
+    """Large-signal bandwidth of a hysteresis current loop, rad/s: ``ω = √(U² − e'²) / (L I)``.
+
+    The phase voltage of a sinusoidal current of amplitude ``I`` (A) at ``ω`` is the phasor
+    ``u = jωL I + e'`` with the in-phase opposing voltage ``e'`` (V: resistive, back-EMF, device drops);
+    its peak must stay within the supply ``U`` (V); ``L`` in H. 0 when ``|e'| ≥ U``. At ``e' = 0`` and the
+    rated current ``I_r = F_r/KΦ`` it is ``U KΦ/(L F_r)``: the slope ``ω I_r`` of a first-order lag asked
+    for a step to ``I_r`` equals the bridge's largest ramp ``U/L`` (paper eq. (24) at zero back-EMF).
+    """
+    U = positive("supply_voltage", supply_voltage)
+    L = positive("inductance", inductance)
+    I = positive("current", abs(finite("current", current)))
+    e = abs(finite("opposing_voltage", opposing_voltage))
+    if e >= U:
+        return 0.0
+    return math.sqrt(U * U - e * e) / (L * I)
+
+
+def current_bandwidth_hz(actuator: TwoPhaseActuator, bridge: HysteresisBridge, current: float, speed: float = 0.0,
+                         device: Device | None = None) -> float:
     """Large-signal current-loop bandwidth, Hz: the highest frequency at which a sinusoidal current
     reference of amplitude ``current`` (A) can be followed at relative speed ``speed`` (m/s).
 
-    ``ω = √(U² − (R I + KΦ|v| + 2v_T(I))²) / (L I)``; 0 when the bus cannot even hold the amplitude.
+    :func:`current_loop_bandwidth_rad_s` with ``e' = R I + KΦ|v| + 2v_T(I)``, over 2π; 0 when the bus
+    cannot even hold the amplitude.
     At a constant speed the commutated reference is itself a sinusoid of ``v/(2τ)`` Hz: the bridge
     tracks it exactly while this bandwidth exceeds that frequency (see the tests).
     """
     _check(actuator, bridge)
     I = positive("current", abs(finite("current", current)))
     b = voltage_budget(actuator, I, speed, bridge.supply_voltage, device)
-    U, inphase = bridge.supply_voltage, b["resistive"] + b["back_emf"] + b["semiconductors"]
-    if inphase >= U:
-        return 0.0
-    return math.sqrt(U * U - inphase * inphase) / (actuator.inductance * I) / (2 * math.pi)
+    inphase = b["resistive"] + b["back_emf"] + b["semiconductors"]
+    return current_loop_bandwidth_rad_s(actuator.inductance, bridge.supply_voltage, I, inphase) / (2 * math.pi)
 
 
 def ripple_force_amplitude(actuator: TwoPhaseActuator, bridge: HysteresisBridge) -> float:
@@ -93,9 +116,6 @@ def ripple_body_acceleration(actuator: TwoPhaseActuator, bridge: HysteresisBridg
     Uses the quarter car's force-to-``a_s`` response (``params``: default Table I); far above the
     wheel hop it tends to ``1/m_s``.
     """
-    from ..vehicle.quarter_car import TABLE_I, state_space
-    from ..vehicle.response import frequency_response
-
     _check(actuator, bridge)
     p = TABLE_I if params is None else params
     f = max_switching_frequency(bridge.supply_voltage, bridge.band, actuator.inductance) if frequency is None \
@@ -106,4 +126,4 @@ def ripple_body_acceleration(actuator: TwoPhaseActuator, bridge: HysteresisBridg
             "rigid_body_limit": F / p.sprung_mass}
 
 
-__all__ = ["voltage_budget", "current_bandwidth", "ripple_force_amplitude", "ripple_body_acceleration"]
+__all__ = ["voltage_budget", "current_loop_bandwidth_rad_s", "current_bandwidth_hz", "ripple_force_amplitude", "ripple_body_acceleration"]

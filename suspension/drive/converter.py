@@ -25,6 +25,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._validate import finite, non_negative, positive
+from ..machine.sizing import prototype
 
 
 @dataclass(frozen=True)
@@ -56,8 +57,6 @@ class TwoPhaseActuator:
     def from_design(cls, design=None, inductance: float = 5e-3) -> "TwoPhaseActuator":
         """From a sized actuator (default: :func:`suspension.machine.sizing.prototype`)."""
         if design is None:
-            from ..machine.sizing import prototype
-
             design = prototype()
         return cls(force_constant=design.force_constant, resistance=design.phase_resistance,
                    inductance=inductance, pole_pitch=design.pole_pitch)
@@ -404,18 +403,24 @@ def simulate_fixed_step(actuator: TwoPhaseActuator = TwoPhaseActuator(), bridge:
                        force_reference=force_reference, switch_times=(sw[0], sw[1]))
 
 
-def switching_frequency(supply_voltage: float, band: float, inductance: float, opposing_voltage: float = 0.0) -> float:
-    """Device switching frequency with a slowly varying opposing voltage ``e + R i`` (V), Hz.
+def switching_frequency(supply_voltage: float, band: float, inductance: float,
+                        opposing_voltage: float | np.ndarray = 0.0) -> float | np.ndarray:
+    """Device switching frequency with a slowly varying opposing voltage ``e' = e + R i`` (V), Hz.
 
     Rising at ``(U - e')/L`` and falling at ``(U + e')/L`` across ``2Δi`` gives
-    ``f = (U² - e'²) / (4 Δi L U)``: eq. (25) at ``e' = 0`` is the maximum. Returns 0 when
-    ``|e'| ≥ U`` (the bridge can no longer hold the current in the band).
+    ``f = (U² - e'²) / (4 Δi L U)``: eq. (25) at ``e' = 0`` is the maximum. Zero where
+    ``|e'| ≥ U`` (the bridge can no longer hold the current in the band). A float for a scalar
+    ``opposing_voltage``, an array of its shape for an array (the local frequency along a waveform).
     """
     U = positive("supply_voltage", supply_voltage)
-    e = finite("opposing_voltage", opposing_voltage)
-    if abs(e) >= U:
-        return 0.0
-    return (U * U - e * e) / (4 * positive("band", band) * positive("inductance", inductance) * U)
+    scale = 4 * positive("band", band) * positive("inductance", inductance) * U
+    if np.ndim(opposing_voltage) == 0:
+        e = finite("opposing_voltage", opposing_voltage)
+        return 0.0 if abs(e) >= U else (U * U - e * e) / scale
+    e = np.asarray(opposing_voltage, dtype=float)
+    if not np.all(np.isfinite(e)):
+        raise ValueError("opposing_voltage must be finite")
+    return np.clip((U * U - e * e) / scale, 0.0, None)
 
 
 def drive_summary(result: DriveResult, actuator: TwoPhaseActuator, bridge: HysteresisBridge) -> dict[str, float]:

@@ -26,6 +26,9 @@ from scipy.integrate import solve_ivp
 
 from .._validate import choice, non_negative, positive
 from ..drive.converter import TwoPhaseActuator
+from ..machine.actuator_fea import table_v_model
+from ..machine.fem import solve
+from ..machine.sizing import copper_resistivity, prototype
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 from ..vehicle.response import from_rest
 from ..vehicle.road import Road, as_sum, drum_road
@@ -75,8 +78,6 @@ def generator_impedance_damping(force_constant: float, total_resistance: float, 
 def lab_winding_resistance(phase_resistance: float, temperature: float = 20.0, design_temperature: float = 75.0) -> float:
     """Phase resistance (Ω) of a winding rated ``phase_resistance`` at ``design_temperature`` (°C) when it
     is at ``temperature`` (°C), as in a short lab test: ``R ρ(T)/ρ(T_design)`` (annealed copper, IEC 60028)."""
-    from ..machine.sizing import copper_resistivity
-
     return positive("phase_resistance", phase_resistance) * copper_resistivity(temperature) / copper_resistivity(design_temperature)
 
 
@@ -87,8 +88,6 @@ def phase_inductance_fea(design=None, h: float = 0.003) -> float:
     the opposite current through the anti-periodic condition); ``L = n_coils N² λ_1``, with
     ``λ_1`` the mean linkage of one turn per A·turn. The result is cached per design and mesh size.
     """
-    from ..machine.sizing import prototype
-
     d = prototype() if design is None else design
     return _phase_inductance_cached(d, positive("h", h))
 
@@ -96,9 +95,6 @@ def phase_inductance_fea(design=None, h: float = 0.003) -> float:
 @functools.lru_cache(maxsize=8)
 def _phase_inductance_cached(d, h: float) -> float:
     from dataclasses import replace
-
-    from ..machine.actuator_fea import table_v_model
-    from ..machine.fem import solve
 
     model = replace(table_v_model("axial", design=d), magnets=False, ampere_turns_a=100.0)
     lam = solve(model, h).coil_a_linkage_per_turn() / 100.0

@@ -34,8 +34,10 @@ from scipy.optimize import brentq
 from .._validate import positive, choice
 from ..drive.converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
 from ..drive.losses import Device, switching_loss
+from ..vehicle.comfort import rms
+from ..vehicle.requirements import paper_run
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, force_law, state_space
-from ..vehicle.road import Road, as_sum
+from ..vehicle.road import Road, as_sum, table_ii_road
 
 
 @dataclass(frozen=True)
@@ -313,8 +315,6 @@ def simulate_loop(params: QuarterCar = TABLE_I, actuator: TwoPhaseActuator = Two
     ValueError
         For bad input, or when the run would exceed :data:`MAX_SAMPLES` or :data:`MAX_EVENTS`.
     """
-    from ..vehicle.road import table_ii_road
-
     choice("method", method, ("compiled", "held-theta"))
     road = table_ii_road() if road is None else road
     duration = positive("duration", duration)
@@ -487,8 +487,6 @@ def simulate_loop_fixed_step(params: QuarterCar = TABLE_I, actuator: TwoPhaseAct
                              duration: float = 0.1, dt: float = 1e-6, sample_time: float = 2e-5) -> LoopResult:
     """The same loop integrated by RK4 with fixed steps ``dt`` (s), θ updated continuously and the
     bands checked after every step (switching instants known to within ``dt``)."""
-    from ..vehicle.road import table_ii_road
-
     road = table_ii_road() if road is None else road
     act, br = actuator, bridge
     A0, x, comps, f_in = _layout(params, act, road)
@@ -549,8 +547,6 @@ def compare_with_ideal(loop: LoopResult, ideal) -> dict[str, float]:
     RMS force and body acceleration of both, force tracking error (RMS and largest), stroke (mm),
     largest device switching frequency (Hz), and the energy of :meth:`LoopResult.energy` (J).
     """
-    from ..vehicle.comfort import rms
-
     sw = [s for s in loop.switch_times if s.size > 2]
     fmax = max(float((1.0 / (s[2:] - s[:-2])).max()) for s in sw) if sw else 0.0
     return {"rms_force_drive_N": rms(loop.force), "rms_force_ideal_N": rms(ideal["force"]),
@@ -563,7 +559,5 @@ def compare_with_ideal(loop: LoopResult, ideal) -> dict[str, float]:
 
 def compare_on_roads(roads: dict[str, Road], duration: float = 1.5, **loop_kwargs) -> dict[str, dict[str, float]]:
     """:func:`compare_with_ideal` on each road, from rest over ``duration`` s (the paper's window)."""
-    from ..vehicle.requirements import paper_run
-
     return {name: compare_with_ideal(simulate_loop(road=rd, duration=duration, **loop_kwargs),
                                      paper_run(rd, "start-up", duration=duration)) for name, rd in roads.items()}

@@ -12,8 +12,8 @@ carries:
 * the power the bridges deliver to the phases ``u_A i_A + u_B i_B = R I² + F v + d/dt(½ L Σ i²)``:
   copper loss plus mechanical power (the inductor's share averages to zero over a period);
 * semiconductor losses of each bridge from :func:`suspension.drive.losses.bridge_loss` at the
-  local hysteresis switching frequency ``f = (U² - u²)/(4 Δi L U)`` (the time to ramp across the
-  ``2Δi`` band up at ``(U - u)/L`` and down at ``(U + u)/L``; at ``u = 0`` it is paper eq. (25));
+  local hysteresis switching frequency of :func:`suspension.drive.converter.switching_frequency`,
+  ``f = (U² - u²)/(4 Δi L U)`` (at ``u = 0`` it is paper eq. (25));
 * the battery power ``P_b = u_A i_A + u_B i_B + P_conv``: positive drawn, negative returned
   (regeneration). With ``regeneration=False`` the returned power is burnt in a brake resistor
   and the bill is the mean of ``max(P_b, 0)``.
@@ -29,6 +29,10 @@ import math
 import numpy as np
 
 from .._validate import choice, positive
+from ..drive.budget import current_loop_bandwidth_rad_s
+from ..drive.converter import TwoPhaseActuator, max_switching_frequency, switching_frequency
+from ..drive.losses import DEVICES, bridge_loss, voltage_drop
+from ..machine.sizing import prototype
 
 
 @dataclass(frozen=True)
@@ -77,9 +81,6 @@ class Drive:
     def from_design(cls, design=None, device: str = "igbt", inductance: float = 5e-3, band: float = 0.5) -> "Drive":
         """From a sized actuator (default :func:`suspension.machine.sizing.prototype`): ``KΦ`` and ``R`` via
         :meth:`suspension.drive.converter.TwoPhaseActuator.from_design`, the rated force, stroke and bus."""
-        from ..drive.converter import TwoPhaseActuator
-        from ..machine.sizing import prototype
-
         design = prototype() if design is None else design
         act = TwoPhaseActuator.from_design(design, inductance=inductance)
         return cls(force_constant=act.force_constant, resistance=act.resistance, inductance=act.inductance,
@@ -94,31 +95,26 @@ class Drive:
 
     @property
     def bandwidth(self) -> float:
-        """Current-loop bandwidth, rad/s (:func:`suspension.system.control_laws.current_loop_bandwidth`)."""
-        from .control_laws import current_loop_bandwidth
-
-        return current_loop_bandwidth(self.force_constant, self.inductance, self.bus_voltage, self.rated_force)
+        """Current-loop bandwidth at the rated current ``F_r/KΦ``, rad/s
+        (:func:`suspension.drive.budget.current_loop_bandwidth_rad_s`, no opposing voltage)."""
+        return current_loop_bandwidth_rad_s(self.inductance, self.bus_voltage, self.rated_force / self.force_constant)
 
     @property
     def max_switching_frequency(self) -> float:
-        """Paper eq. (25), ``U/(4 Δi L)``, Hz."""
-        return self.bus_voltage / (4 * self.band * self.inductance)
+        """Paper eq. (25), ``U/(4 Δi L)``, Hz (:func:`suspension.drive.converter.max_switching_frequency`)."""
+        return max_switching_frequency(self.bus_voltage, self.band, self.inductance)
 
 
 def hysteresis_frequency(voltage: np.ndarray, drive: Drive) -> np.ndarray:
-    """Local device switching frequency of a hysteresis bridge, Hz, at the mean phase voltage ``voltage`` (V).
-
-    Over one switching period the current rises across the band ``2Δi`` at ``(U - u)/L`` and falls at
-    ``(U + u)/L``: ``T = 2ΔiL/(U - u) + 2ΔiL/(U + u)``, so ``f = (U² - u²)/(4 Δi L U)``; at ``u = 0`` this is
-    paper eq. (25). Zero where ``|u| ≥ U`` (the bridge saturates and stops switching).
-    """
+    """Local device switching frequency of ``drive``'s hysteresis bridges, Hz, at the mean phase voltage
+    ``voltage`` (V): :func:`suspension.drive.converter.switching_frequency` with ``e' = u`` (paper eq. (25)
+    at ``u = 0``; zero where ``|u| ≥ U``, the bridge saturates and stops switching)."""
     if not isinstance(drive, Drive):
         raise ValueError("drive must be a Drive")
     u = np.asarray(voltage, dtype=float)
     if not np.all(np.isfinite(u)):
         raise ValueError("voltage must be finite")
-    U = drive.bus_voltage
-    return np.clip((U * U - u * u) / (4 * drive.band * drive.inductance * U), 0.0, None)
+    return switching_frequency(drive.bus_voltage, drive.band, drive.inductance, np.atleast_1d(u)).reshape(u.shape)
 
 
 def _periodic_derivative(y: np.ndarray, dt: float) -> np.ndarray:
@@ -148,8 +144,6 @@ def drive_power(drive: Drive, t: np.ndarray, force: np.ndarray, v_rel: np.ndarra
         ``peak_battery`` (max ``|P_b|``), ``voltage_ratio`` (max ``|u|`` over the usable bus),
         ``mean_switching_frequency`` (Hz), all floats.
     """
-    from ..drive.losses import DEVICES, bridge_loss, voltage_drop
-
     if not isinstance(drive, Drive):
         raise ValueError("drive must be a Drive")
     t = np.asarray(t, dtype=float)
@@ -181,7 +175,7 @@ def drive_power(drive: Drive, t: np.ndarray, force: np.ndarray, v_rel: np.ndarra
         f = hysteresis_frequency(u, drive)
         freqs.append(f.mean())
         loss = bridge_loss(i, f, U, dev, bridge_voltage=u)
-        sw = bridge_loss(i, f, U, dev, bridge_voltage=u) - bridge_loss(i, 0.0, U, dev, bridge_voltage=u)
+        sw = loss - bridge_loss(i, 0.0, U, dev, bridge_voltage=u)
         conduction = conduction + (loss - sw)
         switching = switching + sw
         out_power = out_power + u * i

@@ -12,8 +12,9 @@ actuator actually produces (a controller that measures body acceleration needs i
 
 The actuator follows its reference through the current loop of the drive, modelled as a first
 order lag ``Ḟ = ω_a (F* - F)`` (``ω_a`` in rad/s; ``None`` means an ideal actuator, ``F = F*``).
-:func:`current_loop_bandwidth` derives ``ω_a`` from the drive: a hysteresis current loop is limited
-by how fast the bus can change the phase current, ``di/dt = U/L``.
+:attr:`suspension.system.control_energy.Drive.bandwidth` derives ``ω_a`` from the drive
+(:func:`suspension.drive.budget.current_loop_bandwidth_rad_s`): a hysteresis current loop is limited by
+how fast the bus can change the phase current, ``di/dt = U/L``.
 
 Sign conventions are those of :mod:`suspension.vehicle.quarter_car`: ``z`` upward, ``F`` pushes the
 sprung mass up and the unsprung mass down.
@@ -134,19 +135,6 @@ def hybrid(params: QuarterCar = TABLE_I, gain: float = 3000.0, alpha: float = 0.
         raise ValueError(f"alpha must lie in [0, 1], got {alpha!r}")
     return static_law("hybrid", {"v_s": -b - a * c, "v_u": b + (1 - a) * c},
                       f"F* = -b_s(ż_s-ż_u) - C[α ż_s - (1-α) ż_u], b_s = {b:.0f}, C = {c:.0f} N·s/m, α = {a:.2f}")
-
-
-def current_loop_bandwidth(force_constant: float, inductance: float, bus_voltage: float, rated_force: float) -> float:
-    """Equivalent first-order bandwidth of the hysteresis current loop, rad/s.
-
-    A first-order lag ``ω_a`` asked for a step to the rated current ``I_r = F_r/KΦ`` starts at the
-    slope ``ω_a I_r``; the bridge can raise the current at most at ``U/L`` (eq. (24) at zero
-    back-EMF). Equating the two gives ``ω_a = U KΦ / (L F_r)``: the loop follows references up to
-    about this frequency at rated force (faster for smaller ones). Inputs: ``KΦ`` N/A, ``L`` H,
-    ``U`` V, ``F_r`` N.
-    """
-    return (positive("bus_voltage", bus_voltage) * positive("force_constant", force_constant)
-            / (positive("inductance", inductance) * positive("rated_force", rated_force)))
 
 
 def closed_loop(params: QuarterCar, controller: Controller, bandwidth: float | None = None,

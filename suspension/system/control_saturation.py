@@ -22,6 +22,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .._validate import positive
+from ..drive.losses import DEVICES
 from ..vehicle.comfort import weighted_rms_spectral
 from .control_energy import Drive
 from .control_laws import Controller, closed_loop
@@ -41,8 +42,6 @@ def force_range(v_rel: np.ndarray, drive: Drive) -> tuple[np.ndarray, np.ndarray
     current, ``F = K_Φ I``. Where no current satisfies it (the back-EMF alone exceeds the bus) both bounds
     are the current of least voltage, ``-R K_Φ v/(R² + ω_e² L²)``: the diodes conduct and brake.
     """
-    from ..drive.losses import DEVICES
-
     dev = DEVICES[drive.device]
     ub = drive.bus_voltage - 2 * dev.v0
     v = np.asarray(v_rel, dtype=float)

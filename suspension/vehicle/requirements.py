@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from .. import paper
 from .._validate import choice, positive
 from .quarter_car import TABLE_I, QuarterCar, state_space
 from .response import MAX_SAMPLES, Response, check_samples, frequency_response, respond, state_phasors, steady_state
@@ -323,7 +324,6 @@ def table_iii_rms_deviation(durations: np.ndarray, params: QuarterCar = TABLE_I,
     starts with the car at rest) or ``"steady"`` (the window ``[0, T]`` is cut from the periodic steady
     state). One exact run per case, sampled at 4 kHz, is cut at every length.
     """
-    from .. import paper
     from .road import TABLE_III_CASES, SumOfSines
 
     choice("start", start, ("rest", "steady"))
@@ -379,8 +379,6 @@ class WindowFit:
 
 @lru_cache(maxsize=4)
 def _window_fit(lo: float, hi: float, step: float, threshold: float | None) -> WindowFit:
-    from .. import paper
-
     T = np.arange(lo, hi + step / 2, step)
     e = table_iii_rms_deviation(T)
     thr = threshold if threshold is not None else printing_noise(

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from .. import paper
 from .._validate import choice, positive
 from .comfort import weighting_gain
 from .quarter_car import KINDS, TABLE_I, QuarterCar, state_space
@@ -147,7 +148,6 @@ def table_iii_comfort_frame():
     """Table III exposure times: the paper's, our literal reading of ISO 2631, and two fitted readings."""
     import pandas as pd
 
-    from .. import paper
     from .comfort import fit_boundary_level
 
     hours = [paper.TABLE_III[c]["comfort_time_h"] for c in (1, 2, 3)]
@@ -170,8 +170,6 @@ def table_iii_comfort_frame():
 def coverage_frame(sweep, kind: str = "electromagnetic"):
     """Worst case of each road class over the swept speeds, for ``kind``, beside Table IV (mm, N, m/s, W)."""
     import pandas as pd
-
-    from .. import paper
 
     t4 = paper.TABLE_IV
     d = sweep[sweep["suspension"] == kind]
