@@ -1,11 +1,10 @@
-"""Benchmark (prints figures, no pass/fail) of the drive and rig engines, before/after in one run.
+"""Benchmark (prints figures, no pass/fail) of the drive and rig engines, side by side in one run.
 
 Closed loop of paper Fig. 5 at the paper's values (U = 50 V, Δi = 0.5 A, L = 5 mH), on the Table II road and
 Table III case 3:
 
 * ``compiled``  — :func:`simulate_loop` (numba event loop, θ continuous, RK4 ≤ 5 µs), after warm-up;
-* ``held-theta`` — the earlier pure-numpy event loop (θ held ≤ 0.2 ms, eigen-decomposition), i.e. today's
-  implementation before this change;
+* ``held-theta`` — the pure-numpy event loop (θ held ≤ 0.2 ms, eigen-decomposition);
 * ``fixed 1 µs`` — the pure-Python RK4 reference at 1 µs with the bands checked every step; run over
   ``fixed_duration`` s and scaled to one simulated second (it costs about a minute per second).
 

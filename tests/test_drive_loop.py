@@ -1,4 +1,4 @@
-"""The compiled closed loop: agreement with the earlier algorithm and the fixed-step reference, the eq. (25)
+"""The compiled closed loop: agreement with the held-θ loop and the fixed-step reference, the eq. (25)
 bound with θ continuous, energy balances with device losses and the DC link, work limits."""
 
 import math
@@ -20,11 +20,11 @@ def case3():
     return simulate_loop(road=table_iii_road(3), duration=1.0, sample_time=5e-6)
 
 
-def test_switching_instants_and_energy_agree_with_the_earlier_algorithm_at_short_hold():
+def test_switching_instants_and_energy_agree_with_the_held_theta_loop_at_short_hold():
     """The pure-numpy closed form with θ refreshed every 2 µs converges to the continuous-θ loop.
 
-    Each event of one has a partner in the other within 0.5 µs, except the odd one the earlier
-    algorithm loses: a band left right at a θ refresh was switched without being recorded (the
+    Each event of one has a partner in the other within 0.5 µs, except the odd one the held-θ
+    loop loses: a band left right at a θ refresh was switched without being recorded (the
     fixed-step reference has those events too)."""
     a = simulate_loop(road=table_iii_road(3), duration=0.02)
     b = simulate_loop(road=table_iii_road(3), duration=0.02, method="held-theta", max_interval=2e-6)

@@ -1,4 +1,4 @@
-"""Actuator requirements: closed forms, and the paper's Tables II–III with the issue's tolerances."""
+"""Actuator requirements: closed forms, and the paper's Tables II–III within tolerances set by each row's basis."""
 
 import json
 import math

@@ -1,7 +1,6 @@
-"""Tyre lift-off and the unilateral tyre, random-road peak statistics, sensed skyhook, mover mass
-(issue 19 items 10, 11, 12, 15): each against an independent reference."""
+"""Tyre lift-off and the unilateral tyre, random-road peak statistics, sensed skyhook, mover mass:
+each against an independent reference."""
 
-import math
 
 import numpy as np
 import pytest
@@ -10,7 +9,7 @@ from scipy.special import ndtr
 from suspension import TABLE_I, frequency_response, from_rest, state_space
 from suspension.vehicle.contact import lift_off, simulate_unilateral, static_load
 from suspension.vehicle.quarter_car import with_moving_mass
-from suspension.vehicle.ride import ride_metrics, synthesize, _phasors
+from suspension.vehicle.ride import ride_metrics, synthesize, phasors
 from suspension.vehicle.road import iso8608_road
 from suspension.vehicle.road_statistics import coverage_speeds, peak_statistics
 from suspension.vehicle.sensing import IDEAL, SkyhookSensing, exact_frequency_response, sensed_ride_metrics, sensed_state_space
@@ -23,7 +22,7 @@ def test_static_load():
 def test_lift_off_fraction_matches_gaussian_and_direct_count():
     road = iso8608_road("D", 25.0, count=2000)
     lo = lift_off(TABLE_I, "electromagnetic", road)
-    Y = _phasors(TABLE_I, "electromagnetic", road, ("tyre_load",))["tyre_load"]
+    Y = phasors(TABLE_I, "electromagnetic", road, ("tyre_load",))["tyre_load"]
     _, load = synthesize(road, Y)
     sigma = np.sqrt(np.mean(load ** 2))
     assert lo["ratio"] == pytest.approx(sigma / static_load(TABLE_I), rel=1e-9)   # Parseval vs samples
@@ -137,7 +136,7 @@ def test_percentile_stroke_is_the_range_between_percentiles():
     draws = []
     for k in range(3):
         road = iso8608_road("C", 20.0, count=300, seed=11 + k)
-        _, d = synthesize(road, _phasors(TABLE_I, "electromagnetic", road, ("deflection",))["deflection"])
+        _, d = synthesize(road, phasors(TABLE_I, "electromagnetic", road, ("deflection",))["deflection"])
         draws.append(np.percentile(d, 99.0) - np.percentile(d, 1.0))
     assert s["stroke"]["median"] == pytest.approx(np.median(draws), rel=1e-12)
     assert s["stroke"]["min"] == pytest.approx(min(draws), rel=1e-12)

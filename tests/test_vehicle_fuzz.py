@@ -1,4 +1,4 @@
-"""Fuzzing every public vehicle function (issue 12): valid strategies reach the computation (counted:
+"""Fuzzing every public vehicle function: valid strategies reach the computation (counted:
 at least 90 % of examples must return a result) and the result is finite; invalid strategies raise a
 ValueError that names a parameter. Every call runs under a time cap; the known unbounded-work cases
 are refused before the work starts."""

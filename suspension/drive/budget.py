@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 
 from .._validate import finite, positive
 from ..vehicle.quarter_car import TABLE_I, state_space

@@ -24,7 +24,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from .._validate import finite, non_negative, positive
+from .._validate import finite, positive
 from ..machine.sizing import prototype
 
 
@@ -421,18 +421,3 @@ def switching_frequency(supply_voltage: float, band: float, inductance: float,
     if not np.all(np.isfinite(e)):
         raise ValueError("opposing_voltage must be finite")
     return np.clip((U * U - e * e) / scale, 0.0, None)
-
-
-def drive_summary(result: DriveResult, actuator: TwoPhaseActuator, bridge: HysteresisBridge) -> dict[str, float]:
-    """The key numbers of a :func:`simulate_drive` run, with their units in the keys: paper eq. (25)'s
-    bound, the largest and mean simulated device frequency, the largest tracking error, the RMS
-    ripple, the mean force and its peak-to-peak ripple (None when the mean force is zero)."""
-    m = float(np.mean(result.force))
-    return {"eq. (25) f_max (Hz)": max_switching_frequency(bridge.supply_voltage, bridge.band, actuator.inductance),
-            "largest device frequency (Hz)": result.max_device_frequency,
-            "mean device frequency (Hz)": result.mean_device_frequency,
-            "largest |i* − i| (A)": result.tracking_error, "RMS current ripple (A)": result.current_ripple,
-            "mean force (N)": m,
-            "force ripple, peak to peak (%)": 100 * result.force_ripple if m else None,
-            "back-EMF amplitude (V)": actuator.force_constant * abs(result.theta[-1] - result.theta[0])
-            / max(result.t[-1] - result.t[0], 1e-300) * actuator.pole_pitch / math.pi}

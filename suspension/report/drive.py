@@ -1,9 +1,14 @@
-"""Reproduction rows of the converter chapter: paper eq. (25), the hysteresis drive's switching frequency."""
+"""Reproduction rows and summaries of the converter chapter: paper eq. (25), the hysteresis drive's switching
+frequency, and the key numbers of one drive run."""
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
 from .. import paper
-from ..drive.converter import HysteresisBridge, TwoPhaseActuator, simulate_drive
+from ..drive.converter import DriveResult, HysteresisBridge, TwoPhaseActuator, max_switching_frequency, simulate_drive
 from .tables import Row
 
 
@@ -19,3 +24,18 @@ def converter_rows() -> list[Row]:
              "paper": p["switching_frequency"], "computed": round(f, 3),
              "deviation": round(f / p["switching_frequency"] - 1, 6), "window": "event-driven",
              "basis": "predicted"}]
+
+
+def drive_summary(result: DriveResult, actuator: TwoPhaseActuator, bridge: HysteresisBridge) -> dict[str, float]:
+    """The key numbers of a :func:`suspension.drive.converter.simulate_drive` run, with their units in the keys: paper eq. (25)'s
+    bound, the largest and mean simulated device frequency, the largest tracking error, the RMS
+    ripple, the mean force and its peak-to-peak ripple (None when the mean force is zero)."""
+    m = float(np.mean(result.force))
+    return {"eq. (25) f_max (Hz)": max_switching_frequency(bridge.supply_voltage, bridge.band, actuator.inductance),
+            "largest device frequency (Hz)": result.max_device_frequency,
+            "mean device frequency (Hz)": result.mean_device_frequency,
+            "largest |i* − i| (A)": result.tracking_error, "RMS current ripple (A)": result.current_ripple,
+            "mean force (N)": m,
+            "force ripple, peak to peak (%)": 100 * result.force_ripple if m else None,
+            "back-EMF amplitude (V)": actuator.force_constant * abs(result.theta[-1] - result.theta[0])
+            / max(result.t[-1] - result.t[0], 1e-300) * actuator.pole_pitch / math.pi}

@@ -1,10 +1,14 @@
-"""Reproduction rows of the experiments chapter: paper Section V's generator-mode load resistor."""
+"""Reproduction rows and tables of the experiments chapter: paper Section V's generator-mode load resistor,
+and the summary of the drum runs."""
 
 from __future__ import annotations
 
+import numpy as np
+import pandas as pd
+
 from .. import paper
 from ..drive.converter import TwoPhaseActuator
-from ..rig.workbench import generator_damping, lab_winding_resistance, load_for_damping, nearest_preferred
+from ..rig.workbench import RigResult, generator_damping, lab_winding_resistance, load_for_damping, nearest_preferred
 from .tables import Row
 
 
@@ -33,3 +37,16 @@ def workbench_rows() -> list[Row]:
             {"table": "experiment", "case": 1, "quantity": "equivalent_damping_20C", "unit": "N s/m", "paper": target,
              "computed": round(c20, 3), "deviation": round(c20 / target - 1, 6), "window": "generator, 0.39 ohm, winding 20 °C",
              "basis": "predicted"}]
+
+
+def rig_summary(runs: dict[str, RigResult], settle: float = 2.0):
+    """Peak and RMS acceleration and force, and the powers, of each run after ``settle`` s (a DataFrame)."""
+    rows = {}
+    for name, r in runs.items():
+        s = r.steady(settle)
+        rows[name] = {"peak |a_s| (m/s²)": np.abs(s.a_s).max(), "RMS a_s (m/s²)": np.sqrt(np.mean(s.a_s ** 2)),
+                      "peak |F| (N)": np.abs(s.force).max(), "RMS F (N)": np.sqrt(np.mean(s.force ** 2)),
+                      "mean power absorbed (W)": -np.mean(s.force * s.v_rel),
+                      "mean power in resistors (W)": np.nan if s.load_power is None else s.load_power.mean(),
+                      "mean copper loss (W)": np.nan if s.copper_power is None else s.copper_power.mean()}
+    return pd.DataFrame(rows)

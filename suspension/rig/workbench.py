@@ -370,18 +370,3 @@ def drum_comparison(load_resistance: float = 0.39, frequency: float = 3.28, ampl
                                                                       load_resistance=load_resistance, inductance=L),
             f"passive damper {c:.0f} N·s/m": simulate_rig("passive", road, duration, damping=c),
             "skyhook active": simulate_rig("skyhook", road, duration)}
-
-
-def rig_summary(runs: dict[str, RigResult], settle: float = 2.0):
-    """Peak and RMS acceleration and force, and the powers, of each run after ``settle`` s (a DataFrame)."""
-    import pandas as pd
-
-    rows = {}
-    for name, r in runs.items():
-        s = r.steady(settle)
-        rows[name] = {"peak |a_s| (m/s²)": np.abs(s.a_s).max(), "RMS a_s (m/s²)": np.sqrt(np.mean(s.a_s ** 2)),
-                      "peak |F| (N)": np.abs(s.force).max(), "RMS F (N)": np.sqrt(np.mean(s.force ** 2)),
-                      "mean power absorbed (W)": -np.mean(s.force * s.v_rel),
-                      "mean power in resistors (W)": np.nan if s.load_power is None else s.load_power.mean(),
-                      "mean copper loss (W)": np.nan if s.copper_power is None else s.copper_power.mean()}
-    return pd.DataFrame(rows)

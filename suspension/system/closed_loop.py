@@ -8,10 +8,10 @@ State ``x = [z_s, z_u, ż_s, ż_u, i_A, i_B, w…]`` with two road-oscillator st
 :mod:`suspension.system.loop_kernel`: between two switchings the loop is a smooth ODE with the
 commutation angle ``θ = π(z_s - z_u)/τ + π/2`` following the state continuously, integrated by
 RK4 with steps of at most ``max_step`` (5 µs), and each band crossing is located by a bracketed
-Newton iteration. ``method="held-theta"`` is the earlier pure-numpy algorithm: θ held over each
+Newton iteration. ``method="held-theta"`` is a pure-numpy alternative: θ held over each
 interval (refreshed at every event and at least every ``max_interval``), the then-linear system
 solved in closed form by its eigen-decomposition. Holding θ for up to 0.2 ms makes the reference
-jump by ``I Δθ`` at each refresh (≈ 0.37 A at 60 A and 1 m/s, against a ±0.5 A band), which made
+jump by ``I Δθ`` at each refresh (≈ 0.37 A at 60 A and 1 m/s, against a ±0.5 A band), which makes
 devices switch up to 16 % faster than eq. (25) allows; with θ continuous the bound holds.
 :func:`simulate_loop_fixed_step` integrates the same loop with RK4 at fixed steps and checks the
 bands after every step, as an independent reference.
@@ -300,7 +300,7 @@ def simulate_loop(params: QuarterCar = TABLE_I, actuator: TwoPhaseActuator = Two
     max_interval : float
         ``method="held-theta"`` only: longest interval over which θ is held, s.
     method : {"compiled", "held-theta"}
-        The compiled event loop with continuous θ (default), or the earlier pure-numpy algorithm.
+        The compiled event loop with continuous θ (default), or the pure-numpy loop with θ held.
     max_step : float
         ``method="compiled"``: longest RK4 step, s (5 µs: the switching instants then agree with
         1.25 µs steps to better than 1 ns, see the tests).
@@ -373,7 +373,7 @@ def simulate_loop(params: QuarterCar = TABLE_I, actuator: TwoPhaseActuator = Two
 
 def _simulate_loop_held(params: QuarterCar, actuator: TwoPhaseActuator, bridge: HysteresisBridge, road: Road,
                         duration: float, sample_time: float, max_interval: float) -> LoopResult:
-    """The earlier event-driven algorithm: θ held over each interval, closed form in between.
+    """The pure-numpy event-driven loop: θ held over each interval, closed form in between.
 
     Parameters
     ----------

@@ -1,38 +1,17 @@
-"""Energy of the drive on the paper's roads with device losses and the DC link, as tables (SI units).
+"""Energy of the drive on the paper's roads with device losses and the DC link (SI units).
 
 :func:`drive_energy` runs the closed loop (:func:`suspension.system.closed_loop.simulate_loop`) twice on
 a road from rest: once with lossless switches and once with the IGBTs' on-state drops acting in the
 circuit (:data:`suspension.drive.losses.DEVICES`), and returns mean powers over the run. The
 MOSFET figures are computed from the lossless run's current integrals (their drops are a fraction of
-a volt and barely change the currents). :func:`comparison_frame` renames the keys of
-:func:`suspension.system.closed_loop.compare_with_ideal` for display, with units.
+a volt and barely change the currents).
 """
 
 from __future__ import annotations
 
-import pandas as pd
-
 from .._validate import positive
-from .closed_loop import DCLink, simulate_loop
 from ..drive.losses import DEVICES
-
-LABELS = {
-    "rms_force_drive_N": "RMS force, drive (N)", "rms_force_ideal_N": "RMS force, ideal (N)",
-    "force_tracking_rms_N": "force error, RMS (N)", "force_tracking_max_N": "force error, largest (N)",
-    "rms_body_acc_drive": "RMS body acceleration, drive (m/s²)", "rms_body_acc_ideal": "RMS body acceleration, ideal (m/s²)",
-    "stroke_drive_mm": "stroke, drive (mm)", "stroke_ideal_mm": "stroke, ideal (mm)",
-    "max_device_frequency_Hz": "largest device frequency (Hz)",
-    "battery_net_J": "DC side, net (J)", "battery_drawn_J": "DC side, drawn per interval (J)",
-    "battery_regenerated_J": "DC side, returned per interval (J)", "copper_loss_J": "copper loss (J)",
-    "mechanical_J": "mechanical, into the mover (J)", "battery_cell_drawn_J": "battery drawn (J)",
-    "battery_cell_regenerated_J": "battery charged (J)", "battery_cell_net_J": "battery net (J)",
-}
-
-
-def comparison_frame(comparisons: dict[str, dict[str, float]]) -> pd.DataFrame:
-    """:func:`suspension.system.closed_loop.compare_on_roads`' result as a table: roads in columns, readable rows."""
-    df = pd.DataFrame(comparisons)
-    return df.rename(index=LABELS)
+from .closed_loop import DCLink, simulate_loop
 
 
 def drive_energy(road, duration: float = 1.5, dc_link: DCLink = DCLink(), **loop_kwargs) -> dict[str, float]:
@@ -59,8 +38,3 @@ def drive_energy(road, duration: float = 1.5, dc_link: DCLink = DCLink(), **loop
             "exchange per interval (W)": e1["battery_drawn"] / T,
             "battery drawn (W)": e1["battery_cell_drawn"] / T, "battery charged (W)": e1["battery_cell_regenerated"] / T,
             "capacitor RMS (A)": rms["capacitor"], "battery RMS (A)": rms["battery"]}
-
-
-def energy_frame(roads: dict, duration: float = 1.5, **kw) -> pd.DataFrame:
-    """:func:`drive_energy` on each road: roads in columns."""
-    return pd.DataFrame({name: drive_energy(rd, duration, **kw) for name, rd in roads.items()})

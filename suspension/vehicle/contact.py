@@ -19,7 +19,8 @@ from scipy.special import ndtr
 
 from .._validate import positive
 from .quarter_car import TABLE_I, QuarterCar, state_space
-from .road import RandomRoad, Road, as_sum
+from .ride import phasors, synthesize
+from .road import RandomRoad, Road, as_sum, iso8608_road
 
 G = 9.81
 """Gravity, m/s²."""
@@ -43,11 +44,9 @@ def lift_off(params: QuarterCar = TABLE_I, kind: str = "electromagnetic", road: 
     (``Φ(-1/ratio)``, the same for a Gaussian load, -) and ``flagged`` (1.0 if ``ratio`` exceeds
     :data:`LIFT_OFF_FLAG`, else 0.0).
     """
-    from .ride import _phasors, synthesize
-    from .road import iso8608_road
 
     road = iso8608_road() if road is None else road
-    Y = _phasors(params, kind, road, ("tyre_load",))["tyre_load"]
+    Y = phasors(params, kind, road, ("tyre_load",))["tyre_load"]
     _, load = synthesize(road, Y)
     static = static_load(params)
     sigma = float(math.sqrt(np.sum(np.abs(Y) ** 2) / 2))
@@ -74,9 +73,6 @@ class ContactRun:
     def airborne_fraction(self) -> float:
         """Share of the run with the tyre off the road, -."""
         return float(1.0 - np.mean(self.outputs["contact"]))
-
-
-MAX_INTEGRATION_STEPS = 2_000_000
 
 
 def simulate_unilateral(params: QuarterCar, kind: str, road: Road | RandomRoad, duration: float,

@@ -26,8 +26,9 @@ import numpy as np
 from .. import paper
 from .._validate import choice, positive
 from .quarter_car import TABLE_I, QuarterCar, state_space
-from .response import MAX_SAMPLES, Response, check_samples, frequency_response, respond, state_phasors, steady_state
-from .road import Road, as_sum
+from .response import (MAX_SAMPLES, Response, check_samples, from_rest, respond, state_phasors,
+                       steady_state)
+from .road import TABLE_III_CASES, Road, SumOfSines, as_sum, table_iii_road
 
 WINDOWS = ("start-up", "steady-state")
 START_UP_DURATION = 1.5
@@ -324,7 +325,6 @@ def table_iii_rms_deviation(durations: np.ndarray, params: QuarterCar = TABLE_I,
     starts with the car at rest) or ``"steady"`` (the window ``[0, T]`` is cut from the periodic steady
     state). One exact run per case, sampled at 4 kHz, is cut at every length.
     """
-    from .road import TABLE_III_CASES, SumOfSines
 
     choice("start", start, ("rest", "steady"))
     T = np.atleast_1d(np.asarray(durations, dtype=float))
@@ -336,7 +336,6 @@ def table_iii_rms_deviation(durations: np.ndarray, params: QuarterCar = TABLE_I,
     ss = state_space(params, kind)
     t = np.linspace(0.0, T.max(), int(math.ceil(T.max() * 4000)) + 1)
     err = np.zeros(T.size)
-    from .response import from_rest
     for case, ((a1, f1), (a2, f2)) in TABLE_III_CASES.items():
         road = SumOfSines.of((a1, f1, ph[0]), (a2, f2, ph[1]))
         r = from_rest(ss, road, t) if start == "rest" else steady_state(ss, road, t)
@@ -447,7 +446,6 @@ def design_envelope(window: str = "start-up", params: QuarterCar = TABLE_I,
     peak force (N) and RMS power (W) over the cases, with the case number
     that set each in ``"<name>_case"``.
     """
-    from .road import table_iii_road
 
     reqs = {c: requirements_for(table_iii_road(c), window, params, kind) for c in (1, 2, 3)}
     out: dict[str, float] = {}

@@ -12,24 +12,30 @@ import math
 
 import numpy as np
 
-from .. import paper
 from .._validate import choice, positive
-from .comfort import weighting_gain
+from .comfort import exposure_time, weighting_gain
 from .quarter_car import KINDS, TABLE_I, QuarterCar, state_space
 from .response import frequency_response
-from .road import RandomRoad, iso8608_road
+from .road import TABLE_III_CASES, RandomRoad, iso8608_road
 
 G = 9.81
 
 
-def _check_road(road) -> RandomRoad:
+def check_road(road) -> RandomRoad:
+    """``road`` if it is a :class:`~suspension.vehicle.road.RandomRoad`, else ``ValueError`` naming ``road``."""
     if not isinstance(road, RandomRoad):
         raise ValueError(f"road must be a RandomRoad (see suspension.vehicle.road.iso8608_road), got {type(road).__name__}")
     return road
 
 
-def _phasors(params: QuarterCar, kind: str, road: RandomRoad, outputs: tuple[str, ...]) -> dict[str, np.ndarray]:
-    _check_road(road)
+def phasors(params: QuarterCar, kind: str, road: RandomRoad, outputs: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """Complex amplitude ``Y_k`` of each output on each line of a random road (the output's unit: m, m/s,
+    m/s², N), ``y(t) = Σ Im(Y_k e^{j ω_k t})``: the road line ``a_k e^{j φ_k}`` (m) times the exact
+    frequency response of the ``kind`` quarter car (paper eqs (1)-(8)) at the line's frequency.
+
+    ``outputs`` are names of :data:`~suspension.vehicle.quarter_car.OUTPUTS`; returns ``{output: Y}``.
+    """
+    check_road(road)
     ss = state_space(params, kind)
     f = road.frequencies
     base = road.amplitude * np.exp(1j * road.phase)
@@ -41,7 +47,7 @@ def synthesize(road: RandomRoad, Y: np.ndarray, oversample: int = 16) -> tuple[n
 
     ``oversample`` (integer 2–64) samples per period of the fastest line, rounded up to a power of two.
     """
-    _check_road(road)
+    check_road(road)
     if isinstance(oversample, bool) or not isinstance(oversample, (int, np.integer)) or not 2 <= oversample <= 64:
         raise ValueError(f"oversample must be an integer in 2..64, got {oversample!r}")
     Y = np.asarray(Y, dtype=complex)
@@ -62,10 +68,10 @@ def ride_metrics(params: QuarterCar = TABLE_I, kind: str = "electromagnetic", ro
     deflection, m), ``tyre_load_rms`` (N) and its ratio to the static wheel load, the actuator's
     ``rms_force``/``peak_force`` (N), ``max_velocity`` (m/s), ``rms_power``/``peak_power`` (W).
     """
-    road = iso8608_road() if road is None else _check_road(road)
+    road = iso8608_road() if road is None else check_road(road)
     if not isinstance(params, QuarterCar):
         raise ValueError("params must be a QuarterCar")
-    ph = _phasors(params, kind, road, ("a_s", "deflection", "tyre_load", "force", "v_rel"))
+    ph = phasors(params, kind, road, ("a_s", "deflection", "tyre_load", "force", "v_rel"))
     f = road.frequencies
     rms = lambda Y: float(math.sqrt(np.sum(np.abs(Y) ** 2) / 2))  # noqa: E731
     series = {o: synthesize(road, Y)[1] for o, Y in ph.items() if o in ("deflection", "force", "v_rel")}
@@ -109,7 +115,7 @@ def requirement_sweep(classes=("A", "B", "C", "D"), speeds_kmh=(30, 50, 70, 90, 
 def carpet(skyhook_gains: np.ndarray, dampings: np.ndarray, road: RandomRoad | None = None,
            params: QuarterCar = TABLE_I) -> dict[str, np.ndarray]:
     """``a_w`` and tyre-load ratio of the electromagnetic suspension over a grid of ``C`` × ``b_s`` (N·s/m), exact."""
-    road = iso8608_road() if road is None else _check_road(road)
+    road = iso8608_road() if road is None else check_road(road)
     skyhook_gains = np.atleast_1d(np.asarray(skyhook_gains, dtype=float))
     dampings = np.atleast_1d(np.asarray(dampings, dtype=float))
     if skyhook_gains.size * dampings.size > 10_000 or skyhook_gains.size == 0 or dampings.size == 0:
@@ -121,7 +127,7 @@ def carpet(skyhook_gains: np.ndarray, dampings: np.ndarray, road: RandomRoad | N
     static = (params.sprung_mass + params.unsprung_mass) * G
     for i, c in enumerate(skyhook_gains):
         for j, b in enumerate(dampings):
-            ph = _phasors(params.with_(skyhook_gain=float(c), damping=float(b)), "electromagnetic", road, ("a_s", "tyre_load"))
+            ph = phasors(params.with_(skyhook_gain=float(c), damping=float(b)), "electromagnetic", road, ("a_s", "tyre_load"))
             A[i, j] = math.sqrt(np.sum(np.abs(ph["a_s"] * wk) ** 2) / 2)
             T[i, j] = math.sqrt(np.sum(np.abs(ph["tyre_load"]) ** 2) / 2) / static
     return {"C": np.asarray(skyhook_gains, float), "b_s": np.asarray(dampings, float), "a_w": A, "tyre_load_ratio": T}
@@ -132,8 +138,6 @@ def table_iii_exposures(kind: str = "reduced-comfort", level: float = 1.0, param
     """Allowed exposure (h) for the three Table III roads: each sine's steady-state body acceleration
     (RMS, phasors) judged band by band against ISO 2631 (1985); ``frequencies`` restricts the
     judgement to some of the components (e.g. ``(1.2,)``)."""
-    from .comfort import exposure_time
-    from .road import TABLE_III_CASES
 
     ss = state_space(params, "electromagnetic")
     out = {}
@@ -142,47 +146,3 @@ def table_iii_exposures(kind: str = "reduced-comfort", level: float = 1.0, param
                if frequencies is None or f in frequencies]
         out[case] = (acc, exposure_time(acc, kind, level))
     return out
-
-
-def table_iii_comfort_frame():
-    """Table III exposure times: the paper's, our literal reading of ISO 2631, and two fitted readings."""
-    import pandas as pd
-
-    from .comfort import fit_boundary_level
-
-    hours = [paper.TABLE_III[c]["comfort_time_h"] for c in (1, 2, 3)]
-    literal = table_iii_exposures()
-    both = fit_boundary_level([literal[c][0] for c in (1, 2, 3)], hours)
-    low = table_iii_exposures(frequencies=(1.2,))
-    only12 = fit_boundary_level([low[c][0] for c in (1, 2, 3)], hours)
-    fitted_both = table_iii_exposures(level=both)
-    fitted_12 = table_iii_exposures(level=only12, frequencies=(1.2,))
-    rows = []
-    for c in (1, 2, 3):
-        acc = dict(literal[c][0])
-        rows.append({"case": c, "a 1.2 Hz (m/s² RMS)": acc[1.2], "a 9 Hz (m/s² RMS)": acc[9.0], "paper (h)": hours[c - 1],
-                     "ISO 2631, band by band (h)": literal[c][1].hours, "governing (Hz)": literal[c][1].governing_frequency,
-                     f"boundary ×{both:.2f}, both bands (h)": fitted_both[c][1].hours,
-                     f"boundary ×{only12:.2f}, 1.2 Hz only (h)": fitted_12[c][1].hours})
-    return pd.DataFrame(rows).set_index("case"), both, only12
-
-
-def coverage_frame(sweep, kind: str = "electromagnetic"):
-    """Worst case of each road class over the swept speeds, for ``kind``, beside Table IV (mm, N, m/s, W)."""
-    import pandas as pd
-
-    t4 = paper.TABLE_IV
-    d = sweep[sweep["suspension"] == kind]
-    rows = []
-    for cls, g in d.groupby("class"):
-        worst = {"class": cls, "stroke (mm)": 1e3 * g["stroke"].max(), "RMS force (N)": g["rms_force"].max(),
-                 "peak force (N)": g["peak_force"].max(), "max velocity (m/s)": g["max_velocity"].max(),
-                 "RMS power (W)": g["rms_power"].max(), "a_w at worst speed (m/s²)": g["a_w"].max()}
-        ok = (worst["stroke (mm)"] <= t4["stroke_mm"] and worst["RMS force (N)"] <= t4["steady_state_force_N"]
-              and worst["max velocity (m/s)"] <= t4["peak_velocity_m_s"] and worst["RMS power (W)"] <= t4["rms_power_W"])
-        worst["within Table IV at every speed"] = "yes" if ok else "no"
-        rows.append(worst)
-    rows.append({"class": "Table IV", "stroke (mm)": t4["stroke_mm"], "RMS force (N)": t4["steady_state_force_N"],
-                 "peak force (N)": None, "max velocity (m/s)": t4["peak_velocity_m_s"], "RMS power (W)": t4["rms_power_W"],
-                 "a_w at worst speed (m/s²)": None, "within Table IV at every speed": ""})
-    return pd.DataFrame(rows).set_index("class")

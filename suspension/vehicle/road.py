@@ -301,7 +301,6 @@ def band_psd(road: RandomRoad, dx: float = 0.02, bands_per_octave: int = 3) -> t
     x = np.arange(N) * (L / N)
     z = road.profile(x)
     Z = np.fft.rfft(z) / N
-    n = np.fft.rfftfreq(N, L / N)
     G = 2 * np.abs(Z) ** 2 * L  # one-sided PSD, m³ (power per cycle/m)
     edges = road.n[0] * 2.0 ** (np.arange(0, 64) / bands_per_octave)
     edges = edges[edges <= road.n[-1] * 1.0001]

@@ -9,12 +9,12 @@ realisations is reported (median and 5–95 % range). SI units throughout.
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from .._validate import positive
 from .quarter_car import TABLE_I, QuarterCar
+from .ride import phasors, synthesize
 from .road import iso8608_road
 
 QUANTITIES = ("force", "v_rel", "deflection")
@@ -50,7 +50,6 @@ def peak_statistics(road_class: str = "C", speed: float = 20.0, kind: str = "ele
         ``{quantity: {"median", "p5", "p95", "min", "max"}}`` for ``force`` (N), ``v_rel`` (m/s) and
         ``stroke`` (m), plus ``"distance"`` ``{"per_realisation", "total"}`` (m).
     """
-    from .ride import _phasors, synthesize
 
     V = positive("speed", speed)
     p = positive("percentile", percentile)
@@ -65,7 +64,7 @@ def peak_statistics(road_class: str = "C", speed: float = 20.0, kind: str = "ele
     for k in range(realisations):
         road = iso8608_road(road_class, V, count=count, seed=seed + k)
         length = 1.0 / (road.n[1] - road.n[0])
-        ph = _phasors(params, kind, road, QUANTITIES)
+        ph = phasors(params, kind, road, QUANTITIES)
         series = {q: synthesize(road, Y)[1] for q, Y in ph.items()}
         draws["force"].append(np.percentile(np.abs(series["force"]), p))
         draws["v_rel"].append(np.percentile(np.abs(series["v_rel"]), p))

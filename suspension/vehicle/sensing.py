@@ -23,8 +23,12 @@ import numpy as np
 from scipy.interpolate import pade
 from scipy.signal import tf2ss
 
-from .._validate import non_negative, positive
+from .._validate import non_negative
+from .comfort import weighting_gain
 from .quarter_car import OUTPUTS, TABLE_I, QuarterCar, StateSpace, state_space
+from .response import frequency_response
+from .ride import G as g, check_road
+from .road import iso8608_road
 
 
 @dataclass(frozen=True)
@@ -122,9 +126,9 @@ def sensed_state_space(params: QuarterCar = TABLE_I, sensing: SkyhookSensing = S
     ud_d = Cd[0]
     # applied force F: the lag state, or u_d itself
     if ideal_force:
-        F_x, F_w, F_d, F_f = ud_x, ud_w, ud_d, None
+        F_x, F_w, F_d = ud_x, ud_w, ud_d
     else:
-        F_x, F_w, F_d, F_f = np.zeros(4), 0.0, np.zeros(nd), 1.0
+        F_x, F_w, F_d = np.zeros(4), 0.0, np.zeros(nd)
     bF = Bp[:, 1]
     # plant rows
     A[:4, :4] = Ap + np.outer(bF, F_x)
@@ -206,12 +210,7 @@ def exact_frequency_response(params: QuarterCar, sensing: SkyhookSensing, freque
 
 def sensed_ride_metrics(params: QuarterCar = TABLE_I, sensing: SkyhookSensing = SkyhookSensing(), road=None) -> dict[str, float]:
     """``a_w`` (m/s²), RMS tyre load ratio (-), RMS travel (m) and RMS force (N) on a random road, exact (Parseval)."""
-    from .comfort import weighting_gain
-    from .response import frequency_response
-    from .road import iso8608_road
-    from .ride import G as g, _check_road
-
-    road = iso8608_road() if road is None else _check_road(road)
+    road = iso8608_road() if road is None else check_road(road)
     ss = sensed_state_space(params, sensing)
     f = road.frequencies
     base = road.amplitude * np.exp(1j * road.phase)
