@@ -26,14 +26,14 @@ FACADE = ("__init__", "__main__")
 """The package's own ``__init__`` (re-exports) and ``__main__`` (the command line) stand above every layer."""
 
 KNOWN_FUNCTION_LEVEL = {
-    "machine/actuator_fea.py": "helper 'design' owns machine/: imports paper inside table_v_rows",
-    "system/control.py": "helper 'corner' owns system/control.py: imports vehicle.road inside road_power",
-    "system/thermal_duty.py": "helper 'corner' owns system/thermal_duty.py: imports vehicle and machine in functions",
-    "views/comfort_plots.py": "helper 'class' owns views/: imports vehicle in functions",
-    "views/fem_plots.py": "helper 'class' owns views/: imports machine in functions",
-    "views/quarter_car_plots.py": "helper 'class' owns views/: imports vehicle in functions",
-    "views/vehicle_explorers.py": "helper 'class' owns views/: imports vehicle in functions",
-    "views/vehicle_widgets.py": "helper 'class' owns views/: imports vehicle in functions",
+    "machine/actuator_fea.py": "imports paper inside table_v_rows",
+    "system/control.py": "imports vehicle.road inside road_power",
+    "system/thermal_duty.py": "imports vehicle and machine inside functions",
+    "views/comfort_plots.py": "imports vehicle inside functions",
+    "views/fem_plots.py": "imports machine inside functions",
+    "views/quarter_car_plots.py": "imports vehicle inside functions",
+    "views/vehicle_explorers.py": "imports vehicle inside functions",
+    "views/vehicle_widgets.py": "imports vehicle inside functions",
 }
 """Files other helpers own whose function-level crossings are still to be moved to module top (strict
 xfail: the test fails once a file is fixed, so that its entry is removed)."""
