@@ -114,7 +114,8 @@ def hysteresis_frequency(voltage: np.ndarray, drive: Drive) -> np.ndarray:
     u = np.asarray(voltage, dtype=float)
     if not np.all(np.isfinite(u)):
         raise ValueError("voltage must be finite")
-    return switching_frequency(drive.bus_voltage, drive.band, drive.inductance, np.atleast_1d(u)).reshape(u.shape)
+    f = switching_frequency(drive.bus_voltage, drive.band, drive.inductance, np.atleast_1d(u))
+    return f.reshape(u.shape) if u.ndim else f[0]
 
 
 def _periodic_derivative(y: np.ndarray, dt: float) -> np.ndarray:
