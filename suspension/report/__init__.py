@@ -7,5 +7,6 @@ strings), and formats them with :mod:`.tables`. No physics module formats a tabl
 
 * :mod:`.tables` — the shared formatting: :func:`~.tables.format_table` and :func:`~.tables.as_json`;
 * :mod:`.reproduce` — ``python -m suspension reproduce``: the paper's numbers beside ours;
-* :mod:`.vehicle`, :mod:`.drive`, :mod:`.rig` — the reproduction rows of those domains.
+* :mod:`.vehicle`, :mod:`.drive`, :mod:`.rig` — the reproduction rows and chapter tables of those domains;
+* :mod:`.closed_loop` — the tables of the closed loop of paper Fig. 5 (drive against ideal, energy).
 """
