@@ -1,15 +1,17 @@
-"""Benchmark (prints figures, no pass/fail) of the axisymmetric FEA, before and after issue 13, in one run.
+"""Benchmark (prints figures, no pass/fail) of the axisymmetric FEA: scikit-fem form assembly against the
+precomputed element data, in one run.
 
-* "before": the pre-issue-13 path, kept here verbatim in spirit — scikit-fem ``BilinearForm``/``LinearForm``
-  assembly evaluating the PCHIP B–H splines inside the forms at every Newton step, a new mesh per solve,
-  ``T^T K T`` condensation, cold start;
-* "after": :func:`suspension.machine.fem.solve` — cached mesh and element data, one material evaluation
+* "forms": a new mesh and basis per solve, the module-level weak forms of
+  :mod:`suspension.machine.fea.forms` assembled by ``skfem.asm`` at every Newton step (B–H curves evaluated
+  at the quadrature points each time), ``Tᵀ K T`` condensation, cold start;
+* "fast": :func:`suspension.machine.fea.solve` — cached mesh and element data, one material evaluation
   per step, bincount assembly, warm start across widget updates, memoised repeats.
 
-Every time is reported also in *LU-equivalents*: seconds divided by the best time of one sparse LU of a
-P2 Laplace-type matrix of the same mesh (same ordering options), which removes most of the machine's speed
-and load from the comparison. The FEA view's end-to-end update (solve + figure + PNG) is timed in-process
-and, if ``jupyter_client`` can start the venv's kernel, inside a real kernel.
+Both run the same damped Newton (:func:`suspension.machine.fea.newton`). Every time is reported also in
+*LU-equivalents*: seconds divided by the best time of one sparse LU of a P2 Laplace-type matrix of the same
+mesh (same ordering options), which removes most of the machine's speed and load from the comparison. The
+FEA view's end-to-end update (solve + figure + PNG) is timed in-process and, if ``jupyter_client`` can start
+the venv's kernel, inside a real kernel.
 
     .venv/bin/python bench/fem_bench.py
 """
@@ -22,57 +24,27 @@ import time
 
 import numpy as np
 from scipy.sparse import coo_matrix
-from scipy.sparse.linalg import splu
-from skfem import Basis, BilinearForm, ElementTriP0, ElementTriP2, LinearForm, MeshTri, asm
+from skfem import Basis, ElementTriP0, ElementTriP2, MeshTri
 
-from suspension.machine.actuator_fea import COARSE_H, CONVERGED_H, table_v_model
-from suspension.machine.fem import (ARMATURE, MAGNET, MU0, POLE, ROD, _easy_axis, _lines, _regions, clear_cache,
-                                    coil_current_density, laplace_lu_seconds, solve)
+from suspension.machine.fea import (COARSE_H, CONVERGED_H, clear_cache, coil_current_density, laplace_lu_seconds,
+                                    newton, solve, table_v_model)
+from suspension.machine.fea.forms import FormProblem
+from suspension.machine.fea.pitch import ARMATURE, MAGNET, POLE, ROD, _easy_axis, _lines, _regions
+from suspension.machine.magnets import MU0
 
 
-def old_solve(model, h):
-    """The pre-issue-13 solve: new mesh, skfem forms with the splines inside, cold Newton."""
+def forms_solve(model, h):
+    """A solve through scikit-fem's forms: new mesh and basis, materials evaluated in every assembly, cold Newton."""
     r, z = _lines(model, h, 3.0)
     mesh = MeshTri.init_tensor(r, z)
     basis = Basis(mesh, ElementTriP2())
     reg = _regions(model, mesh)
-    b0 = basis.with_element(ElementTriP0())
     g = model.grade
-    nu_lin = np.where(reg == MAGNET, 1 / (MU0 * g.recoil_permeability), 1 / MU0)
-    arm = (reg == ARMATURE).astype(float)
-    pole = np.isin(reg, (POLE, ROD)).astype(float)
+    mag = reg == MAGNET
+    nu_mag = 1 / (MU0 * g.recoil_permeability)
     er, ez = _easy_axis(model, mesh.p[:, mesh.t].mean(axis=1))
     br0 = g.remanence_at(model.magnet_temperature)
-    f = {k: b0.interpolate(v) for k, v in dict(nu_lin=nu_lin, arm=arm, pole=pole, lin=1 - arm - pole,
-                                                brr=np.where(reg == MAGNET, er * br0, 0.0),
-                                                brz=np.where(reg == MAGNET, ez * br0, 0.0),
-                                                J=coil_current_density(model, mesh)).items()}
-    nu_a, dnu_a = model.armature_steel.reluctivity_table()
-    nu_p, dnu_p = model.pole_steel.reluctivity_table()
-
-    def curl(u, rr):
-        return -u.grad[1], u.grad[0] + u / rr
-
-    def material(w):
-        rr = w.x[0]
-        br, bz = curl(w.prev, rr)
-        b2 = br ** 2 + bz ** 2
-        return (rr, br, bz, w.lin * w.nu_lin + w.arm * nu_a(b2) + w.pole * nu_p(b2),
-                w.arm * dnu_a(b2) + w.pole * dnu_p(b2))
-
-    @BilinearForm
-    def jac(u, v, w):
-        rr, br, bz, nu, dnu = material(w)
-        ur, uz = curl(u, rr)
-        vr, vz = curl(v, rr)
-        return (nu * (ur * vr + uz * vz) + 2 * dnu * (br * ur + bz * uz) * (br * vr + bz * vz)) * 2 * np.pi * rr
-
-    @LinearForm
-    def res(v, w):
-        rr, br, bz, nu, _ = material(w)
-        vr, vz = curl(v, rr)
-        return ((nu * br - w.lin * w.nu_lin * w.brr) * vr + (nu * bz - w.lin * w.nu_lin * w.brz) * vz - w.J * v) * 2 * np.pi * rr
-
+    J = coil_current_density(model, mesh)
     x = basis.doflocs
     tol = 1e-9 * model.tau
     fixed = (np.abs(x[0]) < tol) | (np.abs(x[0] - x[0].max()) < tol)
@@ -85,23 +57,16 @@ def old_solve(model, h):
     ti, bi = ti[np.argsort(x[0, ti])], bi[np.argsort(x[0, bi])]
     T = coo_matrix((np.r_[np.ones(free.size), -np.ones(ti.size)], (np.r_[free, ti], np.r_[col[free], col[bi]])),
                    shape=(basis.N, free.size)).tocsr()
-    A = np.zeros(basis.N)
-    lus = 0
-    for _ in range(30):
-        prev = basis.interpolate(A)
-        K = (T.T @ asm(jac, basis, prev=prev, **f) @ T).tocsc()
-        lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0, options={"SymmetricMode": True})
-        lus += 1
-        dA = T @ lu.solve(-(T.T @ asm(res, basis, prev=prev, **f)))
-        A = A + dA
-        if np.linalg.norm(dA) <= 1e-8 * np.linalg.norm(A):
-            break
-    # the old Lorentz force, through the form machinery
-    u = basis.interpolate(A)
+    problem = FormProblem(basis, T, np.where(mag, nu_mag, 1 / MU0), J,
+                          steel=[(reg == ARMATURE, model.armature_steel), (np.isin(reg, (POLE, ROD)), model.pole_steel)],
+                          nu_magnet=np.where(mag, nu_mag, 0.0), brr=np.where(mag, er * br0, 0.0),
+                          brz=np.where(mag, ez * br0, 0.0))
+    result = newton(problem, 1e-8, 30)
+    u = basis.interpolate(T @ result.a)
     rq = np.asarray(basis.global_coordinates())[0]
-    J = np.asarray(b0.interpolate(coil_current_density(model, mesh)))
-    force = float(np.sum(J * (-u.grad[1]) * 2 * np.pi * rq * basis.dx))
-    return force, lus, free.size
+    Jq = np.asarray(basis.with_element(ElementTriP0()).interpolate(J))
+    force = float(np.sum(Jq * (-u.grad[1]) * 2 * np.pi * rq * basis.dx))
+    return force, result.factorizations, free.size
 
 
 def best(fn, repeats=3):
@@ -148,13 +113,13 @@ def kernel_widget_latency(updates=8):
 def main() -> None:
     model = table_v_model("axial")
     solve(model, 0.006, cache=False)
-    old_solve(model, 0.006)  # warm-up (imports, first assembly)
+    forms_solve(model, 0.006)  # warm-up (imports, first assembly)
     print("Axisymmetric FEA of one pole pitch, axial Table V design (forces in N; times best of 3)\n")
-    print(f"{'h (mm)':>6} {'DOFs':>6} {'LU (s)':>8} {'before (s)':>10} {'LU-eq':>6} {'N_LU':>4} | {'after cold':>10} "
-          f"{'LU-eq':>6} {'N_LU':>4} | {'after warm':>10} {'LU-eq':>6} {'N_LU':>4} | {'F before':>9} {'F after':>9}")
+    print(f"{'h (mm)':>6} {'DOFs':>6} {'LU (s)':>8} {'forms (s)':>10} {'LU-eq':>6} {'N_LU':>4} | {'fast cold':>10} "
+          f"{'LU-eq':>6} {'N_LU':>4} | {'fast warm':>10} {'LU-eq':>6} {'N_LU':>4} | {'F forms':>9} {'F fast':>9}")
     for h in (COARSE_H, CONVERGED_H):
         lu = laplace_lu_seconds(model, h)
-        t_old, (f_old, n_old, dofs) = best(lambda: old_solve(model, h))
+        t_old, (f_old, n_old, dofs) = best(lambda: forms_solve(model, h))
 
         def cold():
             clear_cache()

@@ -1,10 +1,10 @@
 """Finite-length axisymmetric model of the whole mover in its armature: end and detent forces (SI units).
 
-The pole-pitch model of :mod:`suspension.machine.fem` is infinitely periodic, so it has no ends. Here
+The pole-pitch model of :mod:`.pitch` is infinitely periodic, so it has no ends. Here
 the whole stack — ``poles`` steel poles between ``poles + 1`` axially magnetized magnets of alternating
 polarity — sits at an axial ``offset`` inside an armature tube of ``coils`` half-pitch coils with its
 two ends, in air, with ``A = 0`` on the axis, on a far radius and on two far planes. The same
-non-linear Newton solver and materials are used.
+materials and the same non-linear solver (:func:`.core.newton`) are used.
 
 The axial force on the mover is the Maxwell stress over a closed surface around it: the cylinder in
 the middle of the clearance (averaged over three radii of the layer) and two discs in the air beyond
@@ -18,15 +18,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from functools import lru_cache
-import math
 
 import numpy as np
 
-from .._validate import finite, non_negative, positive
-from .fem import (AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, LAMINATION, MAGNET, MU0, POLE, SOLID_STEEL, PolePitchModel,
-                  SteelCurve, _newton, _PitchMesh, _Problem)
-from .fem_discrete import TensorP2, check_dofs, graded_lines, line_count
-from .sizing import ActuatorDesign
+from ..._validate import finite, positive
+from ..magnets import MU0, grade
+from ..sizing import ActuatorDesign
+from .core import FieldProblem, magnet_group, newton
+from .discrete import TensorP2, check_dofs, graded_lines, line_count
+from .materials import LAMINATION, NU0, SOLID_STEEL, SteelCurve
+from .pitch import AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, MAGNET, POLE
 
 
 @dataclass(frozen=True)
@@ -95,7 +96,8 @@ def _layout(m: MoverModel):
 
 
 @lru_cache(maxsize=8)
-def _mesh(geom: MoverModel, h: float) -> _PitchMesh:
+def _mesh(geom: MoverModel, h: float) -> tuple[TensorP2, np.ndarray, np.ndarray]:
+    """Discretisation, region code and axial easy-axis sign (0 outside the magnets) per element."""
     m = geom
     magnets, poles, coils = _layout(m)
     r1, rc, r2, r3 = m.d1 / 2, m.d1 / 2 + m.clearance, m.d2 / 2, m.d3 / 2
@@ -117,12 +119,12 @@ def _mesh(geom: MoverModel, h: float) -> _PitchMesh:
                     closure="dirichlet")
     r, zc = disc.centroids
     reg = np.full(r.shape, AIR)
-    easy = np.zeros((2, r.size))
+    easy = np.zeros(r.size)
     inside = r < r1
     for a, b, sgn in magnets:
         sel = inside & (zc > a) & (zc < b)
         reg[sel] = MAGNET
-        easy[1, sel] = sgn
+        easy[sel] = sgn
     for a, b in poles:
         reg[inside & (zc > a) & (zc < b)] = POLE
     la = m.armature_length
@@ -133,8 +135,7 @@ def _mesh(geom: MoverModel, h: float) -> _PitchMesh:
     reg[in_coil & (coil_index % 2 == 0)] = COIL_A
     reg[in_coil & (coil_index % 2 == 1)] = COIL_B
     reg[(r > r2) & (r < r3) & within] = ARMATURE
-    return _PitchMesh(disc=disc, regions=reg, coil_sign=np.ones(r.size), coil_phase_a=np.ones(r.size, bool),
-                      easy=easy, current_density=np.zeros(r.size))
+    return disc, reg, easy
 
 
 def mover_force(model: MoverModel, h: float = 0.004, tol: float = 1e-7, max_iter: int = 40) -> dict[str, float]:
@@ -144,9 +145,7 @@ def mover_force(model: MoverModel, h: float = 0.004, tol: float = 1e-7, max_iter
     amplitude per coil) relative to the mover's position.
     """
     h = positive("h", h)
-    geom = replace(model, ampere_turns=0.0)
-    pm0 = _mesh(geom, h)
-    d = pm0.disc
+    d, regions, easy = _mesh(replace(model, ampere_turns=0.0), h)
     magnets, poles, coils = _layout(model)
     zp = 0.5 * (poles[0][0] + poles[0][1])
     r, zc = d.centroids
@@ -154,19 +153,21 @@ def mover_force(model: MoverModel, h: float = 0.004, tol: float = 1e-7, max_iter
     coil_area = (model.d2 / 2 - model.d1 / 2 - model.clearance) * model.tau / 2
     k = np.floor((zc + la / 2) / (model.tau / 2)).astype(np.int64)
     centre = -la / 2 + (k + 0.5) * model.tau / 2
-    J = np.where(np.isin(pm0.regions, (COIL_A, COIL_B)),
+    J = np.where(np.isin(regions, (COIL_A, COIL_B)),
                  model.ampere_turns * np.cos(np.pi * (centre - zp) / model.tau) / coil_area, 0.0)
-    pm = replace(pm0, current_density=J)
-    carrier = PolePitchModel("axial", d1=model.d1, d2=model.d2, d3=model.d3, hp=model.hp, hm=model.hm,
-                             clearance=model.clearance, magnet=model.magnet, magnet_temperature=model.magnet_temperature,
-                             armature_steel=model.armature_steel, pole_steel=model.pole_steel)
-    a, it, lus = _newton(_Problem(carrier, pm), tol, max_iter)
-    A = d.expand(a)
+    mag = np.flatnonzero(regions == MAGNET)
+    nu = np.full(regions.shape, NU0)
+    nu[mag] = 1.0 / (MU0 * grade(model.magnet).recoil_permeability)
+    steel = [(np.flatnonzero(regions == ARMATURE), model.armature_steel),
+             (np.flatnonzero(regions == POLE), model.pole_steel)]
+    group = magnet_group(mag, 0.0, easy[mag], model.magnet, model.magnet_temperature)
+    result = newton(FieldProblem(d, nu, J, steel, [group]), tol, max_iter)
+    A = d.expand(result.a)
     # Maxwell stress over closed surfaces around the mover: the cylinder term averaged over the clearance
     # layer's volume (quadrature points, as in the pitch model), the two discs in the air beyond the ends
-    r1, rc = model.d1 / 2, model.d1 / 2 + model.clearance
+    r1 = model.d1 / 2
     za, zb = magnets[0][0] - 0.4 * model.end_air, magnets[-1][1] + 0.4 * model.end_air
-    el = np.flatnonzero((pm.regions == GAP_LAYER) & (zc > za) & (zc < zb))
+    el = np.flatnonzero((regions == GAP_LAYER) & (zc > za) & (zc < zb))
     br, bz = d.curl(A, el)
     cyl = float(np.sum(br * bz / MU0 * d.W[el]) / model.clearance)
     ends = 0.0
@@ -178,7 +179,7 @@ def mover_force(model: MoverModel, h: float = 0.004, tol: float = 1e-7, max_iter
             brd, bzd = -az, ar + a_ / rq
             ends += sgn * np.sum((bzd ** 2 - brd ** 2) / (2 * MU0) * 2 * np.pi * rq) * rs / nr / 3
     cyl += ends
-    return {"force_N": float(cyl), "dofs": int(d.n), "newton_iterations": int(it)}
+    return {"force_N": float(cyl), "dofs": int(d.n), "newton_iterations": int(result.iterations)}
 
 
 def detent_curve(model: MoverModel, positions, h: float = 0.004) -> np.ndarray:
@@ -194,8 +195,3 @@ def detent_curve(model: MoverModel, positions, h: float = 0.004) -> np.ndarray:
         f = [mover_force(replace(model, offset=s * float(x), ampere_turns=0.0), h)["force_N"] for s in (1.0, -1.0)]
         out.append(0.5 * (f[0] - f[1]))
     return np.array(out)
-
-
-def mesh_bias(model: MoverModel, h: float = 0.004) -> float:
-    """The Maxwell-stress bias (N) of the centred mover with no current, where the exact force is zero."""
-    return mover_force(replace(model, offset=0.0, ampere_turns=0.0), h)["force_N"]

@@ -10,7 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from suspension.machine.fem import PolePitchModel, isolated_magnet, solve
+from suspension.machine.fea import PolePitchModel, isolated_magnet, solve
 from suspension.machine.magnets import catalogue, grade, max_safe_temperature, working_point
 from suspension.machine.sizing import size_actuator
 

@@ -1,5 +1,5 @@
 """Finite-element studies of the actuator: Table V, force against current and position,
-mesh convergence. Built on :mod:`suspension.machine.fem` and :mod:`suspension.machine.sizing` (SI units)."""
+mesh convergence. Built on :mod:`.pitch` and :mod:`suspension.machine.sizing` (SI units)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,11 @@ import math
 
 import numpy as np
 
-from .._validate import choice, positive
-from .fem import PolePitchModel, Solution, solve
-from .sizing import ActuatorDesign, table_v_design
+from ... import paper
+from ..._validate import choice, positive
+from ..sizing import (TABLE_V_CURRENT_DENSITY, TABLE_V_FITTED, ActuatorDesign, prototype, size_actuator,
+                      table_v_design)
+from .pitch import PolePitchModel, Solution, solve
 
 TABLE_V_AMPERE_TURNS = {"axial": 1226.0, "radial": 1025.0}
 """One-coil current of Table V, A·turns."""
@@ -129,9 +131,6 @@ def table_v_rows(h: float = CONVERGED_H) -> list[dict]:
     * radial air gap — *given* (the paper's 11 mm fed back); radial FEA quantities — *design*: they rest on
       our free choice of a 6 mm ring.
     """
-    from .. import paper
-    from .sizing import TABLE_V_FITTED
-
     rows = []
     design = table_v_design()
 
@@ -170,10 +169,6 @@ def custom_model(outer_diameter: float = 0.100, air_gap: float | None = None, ma
     The armature follows eqs (12)–(20) for ``outer_diameter``; a different ``air_gap``
     changes the magnet diameter to ``d1 = d2 - 2g`` with ``h_p = d1/4`` and ``h_m = 2h_p``.
     """
-    from .sizing import size_actuator
-
-    from .sizing import TABLE_V_CURRENT_DENSITY
-
     d = size_actuator(outer_diameter=outer_diameter, current_density=TABLE_V_CURRENT_DENSITY)
     if air_gap is None:
         return table_v_model("axial", ampere_turns, magnet, temperature, d)
@@ -193,8 +188,6 @@ def prototype_force_curve(currents: np.ndarray, design: ActuatorDesign | None = 
     (the quadrature coil then carries none: the position where commutation puts all of ``I`` in
     one phase), and the force is multiplied by the number of poles.
     """
-    from .sizing import prototype
-
     d = prototype() if design is None else design
     model = table_v_model("axial", design=d)
     return d.poles * force_vs_current(model, d.turns * np.atleast_1d(np.asarray(currents, dtype=float)), h)

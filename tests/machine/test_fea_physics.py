@@ -7,10 +7,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from suspension.machine.actuator_fea import COARSE_H, table_v_model
-from suspension.machine.fea_studies import (demagnetization_sweep, force_constant_ratio, force_ripple,
+from suspension.machine.fea import COARSE_H, table_v_model
+from suspension.machine.fea.studies import (demagnetization_sweep, force_constant_ratio, force_ripple,
                                             magnet_volume_comparison, phase_inductance, radial_sensitivity)
-from suspension.machine.fem import PolePitchModel, demagnetization, solve
+from suspension.machine.fea import PolePitchModel, demagnetization, solve
 from suspension.machine.magnets import grade
 
 magpy = pytest.importorskip("magpylib")
@@ -93,7 +93,7 @@ def test_inductance_with_magnets():
 def test_finite_mover_force_matches_the_periodic_model_with_ends():
     """The whole 7-pole mover, commutated at the rated current: within 10 % of 7 × the periodic pitch force
     (the ends differ; a wrong commutation convention would give about zero or the opposite sign)."""
-    from suspension.machine.fem_mover import MoverModel, mover_force
+    from suspension.machine.fea import MoverModel, mover_force
     from suspension.machine.sizing import prototype
 
     d = prototype()
@@ -104,8 +104,7 @@ def test_finite_mover_force_matches_the_periodic_model_with_ends():
 
 
 def test_radial_pull_stiffness_closed_form():
-    from suspension.machine.fea_studies import radial_pull_stiffness
-    from suspension.machine.sizing import prototype
+    from suspension.machine.fea.studies import radial_pull_stiffness
 
     k = radial_pull_stiffness()
     assert 2e5 < k < 5e6   # of the order of 1 N/µm for a 110 mm, 7-pole tube

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 from suspension import paper
-from suspension.machine.actuator_fea import (COARSE_H, CONVERGED_H, force_vs_current, force_vs_position, table_v_model,
-                                             table_v_quantities)
-from suspension.machine.fem import (AIR, PolePitchModel, SteelCurve, _regions_at, build_mesh, cylinder_axial_field,
-                                    isolated_magnet, solve)
+from suspension.machine.fea import (AIR, COARSE_H, CONVERGED_H, PolePitchModel, SteelCurve, build_mesh,
+                                    cylinder_axial_field, force_vs_current, force_vs_position, isolated_magnet, solve,
+                                    table_v_model, table_v_quantities)
+from suspension.machine.fea.pitch import _regions_at
 from suspension.machine.magnets import grade
 
 R, L, BR = 0.010, 0.020, 1.2

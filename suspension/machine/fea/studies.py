@@ -1,7 +1,7 @@
 """What the finite-element model says beyond Table V (SI units: m, T, A·turns, N, °C, H).
 
 Each function answers one question a reviewer of the magnetic design asks, from the pole-pitch FEA of
-:mod:`suspension.machine.fem`:
+:mod:`.pitch`:
 
 * :func:`gap_fundamental`, :func:`coil_harmonic`, :func:`harmonic_force` — the peak ``B̂_1`` of the
   fundamental of the radial gap field, so that eq. (21) can be written ``F = k_w N I π d_m B̂_1``
@@ -22,11 +22,13 @@ import math
 
 import numpy as np
 
-from .._validate import finite, non_negative, positive
-from .actuator_fea import COARSE_H, CONVERGED_H, radial_design, table_v_model
-from .fem import PolePitchModel, Solution, demagnetization, solve
-from .magnets import grade
-from .sizing import WINDING_FACTOR, ActuatorDesign, table_v_design
+from ..._validate import finite, non_negative, positive
+from ..magnets import MU0, grade
+from ..sizing import WINDING_FACTOR, ActuatorDesign, prototype, table_v_design
+from .actuator import COARSE_H, CONVERGED_H, force_vs_position, radial_design, table_v_model
+from .demag import demagnetization
+from .materials import LAMINATION, SteelCurve
+from .pitch import PolePitchModel, Solution, solve
 
 
 def gap_fundamental(solution: Solution, radius: float | None = None, n: int = 720) -> float:
@@ -104,8 +106,6 @@ def force_ripple(model: PolePitchModel, ampere_turns: float, points: int = 17, h
     force — the ratio then means nothing) and ``period`` (m), the spatial period of the largest
     harmonic of the force (τ/2 is four times the electrical frequency, since the electrical period is 2τ).
     """
-    from .actuator_fea import force_vs_position
-
     npts = int(positive("points", points))
     if npts < 4 or npts > 200:
         raise ValueError(f"points must be between 4 and 200, got {points!r}")
@@ -183,8 +183,6 @@ def phase_inductance(design: ActuatorDesign | None = None, current: float | None
     difference of ``± delta`` A·turns about the phase current ``current`` (A amplitude; default the rated
     current) with the magnets present (``magnets=True``, saturating the poles) or removed.
     """
-    from .sizing import prototype
-
     d = prototype() if design is None else design
     i0 = d.rated_current if current is None else non_negative("current", current)
     dlt = positive("delta", delta)
@@ -195,8 +193,6 @@ def phase_inductance(design: ActuatorDesign | None = None, current: float | None
 
 def skin_depth(resistivity: float, relative_permeability: float, frequency: float) -> float:
     """Skin depth ``δ = √(2ρ/(ω μ0 μ_r))`` (m) of a conductor of resistivity ``ρ`` (Ω·m) at ``frequency`` (Hz)."""
-    from .magnets import MU0
-
     rho, mu, f = (positive("resistivity", resistivity), positive("relative_permeability", relative_permeability),
                   positive("frequency", frequency))
     return math.sqrt(2 * rho / (2 * math.pi * f * MU0 * mu))
@@ -213,8 +209,6 @@ def eddy_current_estimates(design: ActuatorDesign | None = None, switching_frequ
     """Skin depths (mm) in the mover's solid parts at the electrical frequency of the peak speed and at the
     converter's switching frequency, beside the part's size (mm): where ``δ`` exceeds the size, eddy
     currents are negligible for the force (magnetostatics holds)."""
-    from .sizing import prototype
-
     d = prototype() if design is None else design
     f_el = d.peak_speed / (2 * d.pole_pitch)       # electrical period 2τ
     rows = []
@@ -229,8 +223,6 @@ def eddy_current_estimates(design: ActuatorDesign | None = None, switching_frequ
 def armature_permeability_sensitivity(factors=(1.0, 0.1, 0.02), h: float = COARSE_H) -> list[dict[str, float]]:
     """Force per pole (N) when the armature's initial permeability is divided by ``1/factor``: a bound on what
     a laminated (anisotropic, stacking-factor) or slotted armature modelled as isotropic steel leaves out."""
-    from .fem import LAMINATION, SteelCurve
-
     base = table_v_model("axial")
     out = []
     for k in factors:
@@ -246,7 +238,7 @@ def iron_free_stack_check(h: float = 0.003, points: int = 300, seed: int = 1) ->
     """The actuator ``solve`` without iron (μ_r = 1 magnets, coils energised) against magpylib's analytical
     field of an 80-magnet stack: the largest field error at random points 2 mm or more outside the magnets
     (fraction of the largest field) and the coil force from the FEA and from magpylib's field (N)."""
-    import magpylib as magpy
+    import magpylib as magpy   # a check only: its import costs seconds
 
     g = replace(grade("N35"), recoil_permeability=1.0)
     m = PolePitchModel("axial", d1=0.060, d2=0.086, d3=0.098, hp=0.0137, hm=0.0311, clearance=0.0013, magnet=g,
@@ -303,9 +295,6 @@ def radial_pull_stiffness(design: ActuatorDesign | None = None, h: float = COARS
     the magnetic gap (coils and clearance). It overstates ``K`` somewhat (the magnet length adds to the
     reluctance in series), so it bounds the side load the bearings carry per unit of eccentricity.
     """
-    from .magnets import MU0
-    from .sizing import prototype
-
     d = prototype() if design is None else design
     s = solve(table_v_model("axial", design=d, ampere_turns=0.0), h)
     m = s.model

@@ -1,6 +1,6 @@
 """Precomputed quadratic-triangle data on tensor-product meshes in (r, z) (SI units: m, Wb/m, T).
 
-Two jobs, both for the axisymmetric magnetostatics of :mod:`suspension.machine.fem`:
+Two jobs, both for the axisymmetric magnetostatics of :mod:`suspension.machine.fea`:
 
 * :class:`TensorP2` — a scikit-fem P2 basis on a tensor mesh with the element data that every Newton
   step needs computed once: the curl ``(-∂A/∂z, ∂A/∂r + A/r)`` of each local basis function at each
@@ -53,11 +53,14 @@ class TensorP2:
     dirichlet_r : tuple of bool
         Whether ``A = 0`` on the first and on the last r line.
     closure : str
-        ``"antiperiodic"``: ``A(r, z_max) = -A(r, z_min)``; ``"dirichlet"``: ``A = 0`` on both z ends.
+        ``"antiperiodic"``: ``A(r, z_max) = -A(r, z_min)``; ``"periodic"``: ``A(r, z_max) = A(r, z_min)``;
+        ``"dirichlet"``: ``A = 0`` on both z ends.
     """
 
     def __init__(self, r_lines: np.ndarray, z_lines: np.ndarray, dirichlet_r=(True, True),
                  closure: str = "antiperiodic") -> None:
+        if closure not in ("antiperiodic", "periodic", "dirichlet"):
+            raise ValueError(f"closure must be 'antiperiodic', 'periodic' or 'dirichlet', got {closure!r}")
         r_lines, z_lines = np.asarray(r_lines, float), np.asarray(z_lines, float)
         check_dofs(r_lines.size, z_lines.size)
         self.r_lines, self.z_lines = r_lines, z_lines
@@ -101,13 +104,13 @@ class TensorP2:
         sign = np.ones(self.N)
         free = np.flatnonzero(~fixed & ~top)
         col[free] = np.arange(free.size)
-        if closure == "antiperiodic":
+        if closure in ("antiperiodic", "periodic"):
             ti, bi = np.flatnonzero(top), np.flatnonzero(bot)
             ti, bi = ti[np.argsort(x[0, ti])], bi[np.argsort(x[0, bi])]
             if ti.size != bi.size or not np.allclose(x[0, ti], x[0, bi], atol=tol):
                 raise RuntimeError("internal error: the periodic boundaries of the mesh do not match")
             col[ti] = col[bi]
-            sign[ti] = -1.0
+            sign[ti] = -1.0 if closure == "antiperiodic" else 1.0
         sign[col < 0] = 0.0
         self.col, self.sign, self.n = col, sign, int(free.size)
 
