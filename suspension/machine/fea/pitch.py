@@ -307,11 +307,6 @@ class Solution(AxisymmetricField):
         dx = self.disc.W / (2 * np.pi * np.maximum(self.disc.r_q, 1e-300))
         return float(np.sum(mask * 2 * np.pi * self.disc.r_q * a * dx) / np.sum(mask * dx))
 
-    def mean_radial_flux_density(self, radius: float) -> float:
-        """Mean of ``|B_r|`` over one pitch at ``radius``, T."""
-        z, br = self.gap_profile(radius)
-        return float(np.mean(np.abs(br)))
-
     def mean_flux_density(self, radius: float) -> float:
         """Mean of ``|B|`` over one pitch at ``radius``, T."""
         m = self.model
@@ -384,7 +379,7 @@ def solve(model: PolePitchModel, h: float = 0.002, tol: float = 1e-8, max_iter: 
     model : PolePitchModel
     h : float
         Mesh size away from the gap, m (the gap region is three times finer). Meshes above
-        :data:`~suspension.machine.fem_discrete.MAX_DOFS` degrees of freedom are refused before meshing.
+        :data:`~suspension.machine.fea.discrete.MAX_DOFS` degrees of freedom are refused before meshing.
     tol : float
         Newton stops when the step is below ``tol`` times the solution (relative, 0 < tol < 0.1).
     max_iter : int
