@@ -15,6 +15,7 @@ from suspension.machine.fea import (AIR, COARSE_H, CONVERGED_H, PolePitchModel, 
                                     cylinder_axial_field, force_vs_current, force_vs_position, isolated_magnet, solve,
                                     table_v_model, table_v_quantities)
 from suspension.machine.fea.pitch import _regions_at
+from suspension.machine.fea.studies import magpylib_coil_force
 from suspension.machine.magnets import grade
 
 R, L, BR = 0.010, 0.020, 1.2
@@ -45,23 +46,6 @@ def _magpylib_stack(model, pairs=40):
                                                     position=(0, 0, (k + 0.5) * tau)) for k in range(-pairs, pairs)])
 
 
-def _coil_force(model, stack, n=24):
-    """Force on the mover from magpylib's field: Σ_coils J ∫ B_r 2πr dr dz (Gauss–Legendre), N."""
-    x, wq = np.polynomial.legendre.leggauss(n)
-    r1, r2, tau = model.d1 / 2 + model.clearance, model.d2 / 2, model.tau
-    total = 0.0
-    # coil A on |z| < τ/4 (sign +), coil B on τ/4 < |z| < τ/2 (sign + for z > 0, − for z < 0: coils ±τ/2)
-    for z0, z1, at in ((-tau / 4, tau / 4, model.ampere_turns_a), (tau / 4, tau / 2, model.ampere_turns_b),
-                       (-tau / 2, -tau / 4, -model.ampere_turns_b)):
-        rr = 0.5 * (r1 + r2) + 0.5 * (r2 - r1) * x
-        zz = 0.5 * (z0 + z1) + 0.5 * (z1 - z0) * x
-        Rg, Zg = np.meshgrid(rr, zz, indexing="ij")
-        W = np.outer(wq, wq) * 0.25 * (r2 - r1) * (z1 - z0)
-        br = stack.getB(np.c_[Rg.ravel(), np.zeros(Rg.size), Zg.ravel()])[:, 0].reshape(Rg.shape)
-        total += at / model.coil_area * np.sum(W * br * 2 * np.pi * Rg)
-    return total
-
-
 @pytest.fixture(scope="module")
 def stack_solution():
     return solve(STACK, 0.003)
@@ -79,7 +63,7 @@ def test_iron_free_stack_field_matches_magpylib(stack_solution):
 
 
 def test_iron_free_stack_force_matches_magpylib(stack_solution):
-    ref = _coil_force(STACK, _magpylib_stack(STACK))
+    ref = magpylib_coil_force(STACK, _magpylib_stack(STACK))
     assert abs(ref) > 50
     assert stack_solution.lorentz_force() == pytest.approx(ref, rel=1e-4)
     assert stack_solution.maxwell_force() == pytest.approx(ref, rel=0.01)

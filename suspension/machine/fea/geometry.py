@@ -78,9 +78,9 @@ class Geometry:
         choice("boundary", self.boundary, BOUNDARIES)
         if finite("far", self.far) < 2:
             raise ValueError(f"far must be at least 2 (times the regions' extent), got {self.far!r}")
-        lo_r, lo_z, hi_z = self.extent[1], self.extent[2], self.extent[3]
-        if self.r_max is not None and positive("r_max", self.r_max) < lo_r:
-            raise ValueError(f"r_max must reach the outermost region ({lo_r} m), got {self.r_max}")
+        _, hi_r, lo_z, hi_z = self.extent
+        if self.r_max is not None and positive("r_max", self.r_max) < hi_r:
+            raise ValueError(f"r_max must reach the outermost region ({hi_r} m), got {self.r_max}")
         if self.z_min is not None and finite("z_min", self.z_min) > lo_z:
             raise ValueError(f"z_min must be at or below the lowest region ({lo_z} m), got {self.z_min}")
         if self.z_max is not None and finite("z_max", self.z_max) < hi_z:

@@ -254,19 +254,27 @@ def iron_free_stack_check(h: float = 0.003, points: int = 300, seed: int = 1) ->
     B = stack.getB(np.c_[r, np.zeros_like(r), z])
     br, bz = s0.flux_density_at(r, z)
     err = float(np.max(np.hypot(B[:, 0] - br, B[:, 2] - bz)) / np.hypot(B[:, 0], B[:, 2]).max())
-    x, wq = np.polynomial.legendre.leggauss(24)
-    r1, r2, tau = m.d1 / 2 + m.clearance, m.d2 / 2, m.tau
+    force = magpylib_coil_force(m, stack)
+    return {"field_error": err, "force_fea_N": s.lorentz_force(), "force_magpylib_N": force,
+            "force_maxwell_N": s.maxwell_force()}
+
+
+def magpylib_coil_force(model: PolePitchModel, source, n: int = 24) -> float:
+    """Force on the mover (N) from the field of a magpylib ``source``: ``Σ_coils J ∫ B_r 2πr dr dz`` over the
+    pitch's coils (Gauss–Legendre, ``n × n`` points per coil): coil A on ``|z| < τ/4``, coil B on
+    ``τ/4 < |z| < τ/2`` (current reversed for ``z < 0``: it is the coil centred on ``-τ/2``)."""
+    x, wq = np.polynomial.legendre.leggauss(int(n))
+    r1, r2, tau = model.d1 / 2 + model.clearance, model.d2 / 2, model.tau
     force = 0.0
-    for z0, z1, at in ((-tau / 4, tau / 4, m.ampere_turns_a), (tau / 4, tau / 2, m.ampere_turns_b),
-                       (-tau / 2, -tau / 4, -m.ampere_turns_b)):
+    for z0, z1, at in ((-tau / 4, tau / 4, model.ampere_turns_a), (tau / 4, tau / 2, model.ampere_turns_b),
+                       (-tau / 2, -tau / 4, -model.ampere_turns_b)):
         rr = 0.5 * (r1 + r2) + 0.5 * (r2 - r1) * x
         zz = 0.5 * (z0 + z1) + 0.5 * (z1 - z0) * x
         Rg, Zg = np.meshgrid(rr, zz, indexing="ij")
         W = np.outer(wq, wq) * 0.25 * (r2 - r1) * (z1 - z0)
-        brq = stack.getB(np.c_[Rg.ravel(), np.zeros(Rg.size), Zg.ravel()])[:, 0].reshape(Rg.shape)
-        force += at / m.coil_area * np.sum(W * brq * 2 * np.pi * Rg)
-    return {"field_error": err, "force_fea_N": s.lorentz_force(), "force_magpylib_N": float(force),
-            "force_maxwell_N": s.maxwell_force()}
+        brq = source.getB(np.c_[Rg.ravel(), np.zeros(Rg.size), Zg.ravel()])[:, 0].reshape(Rg.shape)
+        force += at / model.coil_area * np.sum(W * brq * 2 * np.pi * Rg)
+    return float(force)
 
 
 def magnetic_circuit_check(solution: Solution) -> dict[str, float]:
