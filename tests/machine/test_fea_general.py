@@ -35,6 +35,37 @@ def test_axially_magnetised_ring_in_open_space_matches_magpylib():
     assert abs(bz[4] / ref_z[4] - 1) < 0.015
 
 
+def _thick_solenoid_axial_field(z, r1, r2, z0, z1, J):
+    """Closed form on-axis ``B_z`` (T) of a coil ``r1 < r < r2``, ``z0 < z < z1`` (m) of current density ``J`` (A/m²):
+    ``(μ0 J/2) [F(z1 - z) - F(z0 - z)]``, ``F(ζ) = ζ ln((r2 + √(r2² + ζ²))/(r1 + √(r1² + ζ²)))``."""
+    def F(zeta):
+        return zeta * np.log((r2 + np.hypot(r2, zeta)) / (r1 + np.hypot(r1, zeta)))
+    return MU0 * J / 2 * (F(z1 - z) - F(z0 - z))
+
+
+def test_coil_of_current_density_matches_the_thick_solenoid_and_magpylib_loops():
+    """B_z on the axis against the closed form, B_r off it against magpylib's loops (16×16 Gauss points over
+    the cross-section), both within 1 % of the peak field."""
+    r1, r2, z0, z1, J = 0.010, 0.020, -0.008, 0.008, 5e6
+    s = solve_geometry(Geometry([Region(r1, r2, z0, z1, current_density=J, name="coil")], boundary="open", far=20),
+                       h=0.0005)
+    z = np.linspace(-0.03, 0.03, 13)
+    bz = s.flux_density_at(np.zeros_like(z), z)[1]
+    ref_z = _thick_solenoid_axial_field(z, r1, r2, z0, z1, J)
+    x, w = np.polynomial.legendre.leggauss(16)
+    loops = magpy.Collection(*[magpy.current.Circle(current=J * wi * wj * (r2 - r1) * (z1 - z0) / 4,
+                                                    diameter=2 * (0.5 * (r1 + r2) + 0.5 * (r2 - r1) * xi),
+                                                    position=(0, 0, 0.5 * (z0 + z1) + 0.5 * (z1 - z0) * xj))
+                               for xi, wi in zip(x, w) for xj, wj in zip(x, w)])
+    r, zr = np.array([0.005, 0.015, 0.025, 0.030]), np.array([0.006, 0.012, 0.004, -0.010])
+    br = s.flux_density_at(r, zr)[0]
+    ref_r = loops.getB(np.c_[r, np.zeros_like(r), zr])[:, 0]
+    peak = np.abs(ref_z).max()
+    assert np.abs(bz - ref_z).max() < 0.01 * peak
+    assert np.abs(br - ref_r).max() < 0.01 * peak
+    assert np.abs(ref_r).max() > 0.2 * peak
+
+
 @pytest.mark.parametrize("offset", [0.003, 0.006])
 def test_moving_coil_force_matches_lorentz_force_in_the_magpylib_field(offset):
     """A coil of J = 4 A/mm² beside the ring, at an axial offset: the FEA force on it against
