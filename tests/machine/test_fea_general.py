@@ -19,20 +19,26 @@ RING = Region(RI, RO, -L / 2, L / 2, Magnet(IDEAL_N35, "axial", 1.0), name="ring
 MAGPY_RING = magpy.magnet.CylinderSegment(polarization=(0, 0, IDEAL_N35.remanence), dimension=(RI, RO, L, 0, 360))
 
 
+def _errors(solution, z, ref_z, r, zr, ref_r):
+    """Largest errors of ``B_z`` on the axis at ``z`` and of ``B_r`` at ``(r, zr)`` (m), as fractions of the peak
+    reference ``|B_z|``."""
+    bz = solution.flux_density_at(np.zeros_like(z), z)[1]
+    br = solution.flux_density_at(r, zr)[0]
+    peak = np.abs(ref_z).max()
+    return np.abs(bz - ref_z).max() / peak, np.abs(br - ref_r).max() / peak
+
+
 def test_axially_magnetised_ring_in_open_space_matches_magpylib():
     """B_z on the axis and B_r off it within 1.5 % of the peak field (P2 at 0.5 mm; the far boundary at 20 times
     the ring's size leaves a dipole error of order 1e-4)."""
     s = solve_geometry(Geometry([RING], boundary="open", far=20), h=0.0005)
     z = np.linspace(-0.02, 0.02, 9)
-    bz = s.flux_density_at(np.zeros_like(z), z)[1]
     ref_z = MAGPY_RING.getB(np.c_[np.zeros_like(z), np.zeros_like(z), z])[:, 2]
     r, zr = np.array([0.010, 0.018, 0.020, 0.025]), np.array([0.006, 0.004, 0.010, -0.008])
-    br = s.flux_density_at(r, zr)[0]
     ref_r = MAGPY_RING.getB(np.c_[r, np.zeros_like(r), zr])[:, 0]
-    peak = np.abs(ref_z).max()
-    assert np.abs(bz - ref_z).max() < 0.015 * peak
-    assert np.abs(br - ref_r).max() < 0.015 * peak
-    assert abs(bz[4] / ref_z[4] - 1) < 0.015
+    axis, off_axis = _errors(s, z, ref_z, r, zr, ref_r)
+    assert axis < 0.015 and off_axis < 0.015
+    assert s.flux_density_at(0.0, 0.0)[1][0] == pytest.approx(ref_z[4], rel=0.015)
 
 
 def _thick_solenoid_axial_field(z, r1, r2, z0, z1, J):
@@ -50,7 +56,6 @@ def test_coil_of_current_density_matches_the_thick_solenoid_and_magpylib_loops()
     s = solve_geometry(Geometry([Region(r1, r2, z0, z1, current_density=J, name="coil")], boundary="open", far=20),
                        h=0.0005)
     z = np.linspace(-0.03, 0.03, 13)
-    bz = s.flux_density_at(np.zeros_like(z), z)[1]
     ref_z = _thick_solenoid_axial_field(z, r1, r2, z0, z1, J)
     x, w = np.polynomial.legendre.leggauss(16)
     loops = magpy.Collection(*[magpy.current.Circle(current=J * wi * wj * (r2 - r1) * (z1 - z0) / 4,
@@ -58,12 +63,10 @@ def test_coil_of_current_density_matches_the_thick_solenoid_and_magpylib_loops()
                                                     position=(0, 0, 0.5 * (z0 + z1) + 0.5 * (z1 - z0) * xj))
                                for xi, wi in zip(x, w) for xj, wj in zip(x, w)])
     r, zr = np.array([0.005, 0.015, 0.025, 0.030]), np.array([0.006, 0.012, 0.004, -0.010])
-    br = s.flux_density_at(r, zr)[0]
     ref_r = loops.getB(np.c_[r, np.zeros_like(r), zr])[:, 0]
-    peak = np.abs(ref_z).max()
-    assert np.abs(bz - ref_z).max() < 0.01 * peak
-    assert np.abs(br - ref_r).max() < 0.01 * peak
-    assert np.abs(ref_r).max() > 0.2 * peak
+    axis, off_axis = _errors(s, z, ref_z, r, zr, ref_r)
+    assert axis < 0.01 and off_axis < 0.01
+    assert np.abs(ref_r).max() > 0.2 * np.abs(ref_z).max()
 
 
 @pytest.mark.parametrize("offset", [0.003, 0.006])
