@@ -20,7 +20,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.sparse import csc_matrix
 from skfem import Basis, ElementTriP2, MeshTri
 
 MAX_DOFS = 250_000
@@ -133,14 +132,9 @@ class TensorP2:
         self.vec_slot = np.where(c >= 0, c, self.n)                  # (6, E)
         self.vec_sign = s
 
-    def matrix(self, local: np.ndarray) -> csc_matrix:
-        """Condensed sparse matrix from local matrices ``local[i, j, e]`` (6×6×E)."""
-        data = np.bincount(self.slot.ravel(), weights=(self.local_sign * local.reshape(36, -1)).ravel(),
-                           minlength=self.nnz + 1)[:self.nnz]
-        return csc_matrix((data, self.indices, self.indptr), shape=(self.n, self.n))
-
     def matrix_data(self, local: np.ndarray, elements: np.ndarray | None = None) -> np.ndarray:
-        """The CSC data array of :meth:`matrix` (for summing parts), optionally over some elements only."""
+        """CSC data of the condensed matrix from local matrices ``local[i, j, e]`` (6×6×E; summed over the elements,
+        optionally only over ``elements``): with :attr:`indices` and :attr:`indptr` it is the sparse matrix."""
         slot, sgn = (self.slot, self.local_sign) if elements is None else (self.slot[:, elements], self.local_sign[:, elements])
         return np.bincount(slot.ravel(), weights=(sgn * local.reshape(36, -1)).ravel(), minlength=self.nnz + 1)[:self.nnz]
 
