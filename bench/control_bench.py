@@ -23,6 +23,7 @@ def main(repeats: int = 2) -> None:
 
     print(f"import control                    {time.perf_counter() - t0:6.2f} s")
     from suspension.system import control as C
+from suspension.report import control as R
     from suspension.system import control_benchmark as cb
     from suspension.system.control_hinf import closed_loop_norm, generalized_plant, synthesize
 
@@ -51,7 +52,7 @@ def main(repeats: int = 2) -> None:
         C.evaluate(ctrl, road)
     print(f"one evaluation (phasors + drive)   {(time.perf_counter() - t0) / 20 * 1e3:6.1f} ms")
     t0 = time.perf_counter()
-    rows = C.table_rows()
+    rows = R.table_rows()
     print(f"control table ({len(rows)} rows)        {time.perf_counter() - t0:6.2f} s")
     ok = np.mean([r["within_limits"] for r in rows])
     print(f"share of rows within limits        {100 * ok:6.1f} %")

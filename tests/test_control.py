@@ -15,6 +15,7 @@ import pytest
 import scipy.linalg as sla
 
 from suspension.system import control as C
+from suspension.report import control as R
 from suspension.system.control_energy import Drive, drive_power, hysteresis_frequency
 from suspension.system.control_laws import (MEASUREMENTS, Controller, closed_loop, current_loop_bandwidth,
                                              frequency_responses, groundhook, hybrid, is_stable, passive, skyhook,
@@ -366,10 +367,10 @@ def test_mosfet_bridge_loses_less_than_igbt_at_50V():
 
 
 def test_rows_have_the_issue_fields_and_limits():
-    rows = C.table_rows(classes=("C", "D"), speeds_kmh=(72, 130))
+    rows = R.table_rows(classes=("C", "D"), speeds_kmh=(72, 130))
     assert len(rows) == 2 * 2 * len(C.CONTROLLERS)
     for r in rows:
-        assert set(C.ROW_FIELDS) <= set(r)
+        assert set(R.ROW_FIELDS) <= set(r)
         assert isinstance(r["within_limits"], bool)
         assert r["within_limits"] == (r["limits"] == "")
     d130 = [r for r in rows if r["road"] == "D" and r["speed_kmh"] == 130]
@@ -378,14 +379,11 @@ def test_rows_have_the_issue_fields_and_limits():
 
 
 def test_cli_json():
-    from suspension.__main__ import COMMANDS
-
-    assert COMMANDS["control"][0] == "suspension.system.control"
-    out = json.loads(C.main(as_json=True))
-    assert len(out) == len(C.CONTROLLERS) * len(C.CLASSES) * len(C.SPEEDS_KMH)
-    assert all(tuple(r) == C.ROW_FIELDS for r in out)
+    out = json.loads(R.main(as_json=True))
+    assert len(out) == len(C.CONTROLLERS) * len(R.CLASSES) * len(R.SPEEDS_KMH)
+    assert all(tuple(r) == R.ROW_FIELDS for r in out)
     assert {r["controller"] for r in out} == set(C.CONTROLLERS)
-    assert "a_w" in C.main()
+    assert "a_w" in R.main()
 
 
 # ------------------------------------------------------------------ bad input
@@ -398,15 +396,15 @@ def test_cli_json():
     (lambda: skyhook(gain=-1.0), "gain"),
     (lambda: LQRWeights(comfort=0, force=0), "comfort"),
     (lambda: LQRWeights(travel=float("nan")), "travel"),
-    (lambda: C.row("skyhook", "Z", 72), "road_class"),
-    (lambda: C.row("skyhook", "C", -5), "speed_kmh"),
-    (lambda: C.row("skyhook", "C", 1e4), "speed_kmh"),
+    (lambda: R.row("skyhook", "Z", 72), "road_class"),
+    (lambda: R.row("skyhook", "C", -5), "speed_kmh"),
+    (lambda: R.row("skyhook", "C", 1e4), "speed_kmh"),
     (lambda: closed_loop(TABLE_I, skyhook(), -3.0), "bandwidth"),
     (lambda: closed_loop(TABLE_I, static_law("a", {"F": 1.0}), None), "ideal actuator"),
     (lambda: static_law("x", {"speed": 1.0}), "gains"),
     (lambda: Drive.from_design(device="thyristor"), "device"),
     (lambda: C.evaluate(skyhook(), "road"), "road"),
-    (lambda: C.table_rows(classes=()), "rows"),
+    (lambda: R.table_rows(classes=()), "rows"),
     (lambda: drive_power(DRIVE, np.arange(4), np.ones(4), np.ones(4), np.ones(4)), "arrays"),
     (lambda: hysteresis_frequency(np.nan, DRIVE), "voltage"),
     (lambda: __import__("suspension.system.control_hinf", fromlist=["hinf"]).hinf([1]), "params"),

@@ -7,6 +7,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from suspension.system import control as C
+from suspension.report import control as R
 from suspension.system.control_laws import closed_loop, hybrid, is_stable, skyhook
 from suspension.system.control_lqr import LQRWeights, lqr
 from suspension.vehicle.quarter_car import TABLE_I
@@ -28,7 +29,7 @@ laws = st.one_of(
 def test_valid_settings_give_finite_rows(law, cls, speed):
     name, options = law
     REACHED["valid"] += 1
-    r = C.row(name, cls, speed, count=120, **options)
+    r = R.row(name, cls, speed, count=120, **options)
     REACHED["computed"] += 1
     for k in ("a_w", "travel_rms_mm", "tyre_load_rms_N", "force_rms_N", "force_peak_N", "electrical_power_W"):
         assert math.isfinite(r[k]), k
@@ -43,7 +44,7 @@ def test_valid_strategy_reaches_the_computation():
 @given(bad=st.one_of(st.just(float("nan")), st.just(float("inf")), st.floats(-1e6, -1e-3)))
 def test_invalid_gains_and_speeds_raise_value_error(bad):
     for call, word in ((lambda: skyhook(gain=bad), "gain"), (lambda: hybrid(gain=bad), "gain"),
-                       (lambda: C.row("skyhook", "C", bad), "speed_kmh"),
+                       (lambda: R.row("skyhook", "C", bad), "speed_kmh"),
                        (lambda: LQRWeights(tyre=bad), "tyre")):
         with pytest.raises(ValueError, match=word):
             call()

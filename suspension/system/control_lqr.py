@@ -21,7 +21,7 @@ closed (:func:`suspension.system.control_laws.closed_loop`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -29,6 +29,7 @@ from scipy.linalg import solve_continuous_lyapunov
 
 from .._validate import non_negative, positive
 from .control_laws import Controller, static_law
+from .corner_static import PAYLOAD, static_sag
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 
 DESIGN_STATES = ("z_s - z_u", "z_u - z_r", "v_s", "v_u")
@@ -157,3 +158,43 @@ def expected_cost(params: QuarterCar, weights: LQRWeights, K: np.ndarray, intens
     Ce = Cz - Dz @ K
     W = np.diag([weights.comfort, weights.travel, weights.tyre, weights.force])
     return float(np.trace(Ce @ S @ Ce.T @ W))
+
+
+LEVELLING_SAG = 0.09
+"""Largest static sag under :data:`~suspension.system.corner_static.PAYLOAD` a levelled LQR may have, m: half the
+prototype's 180 mm stroke (paper Table VI), so that a loaded car keeps half its travel each way (*design*)."""
+
+
+def levelled_weights(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeights(), payload: float = PAYLOAD,
+                     max_sag: float = LEVELLING_SAG) -> LQRWeights:
+    """``weights`` with the travel weight raised just enough that the LQR's static sag under ``payload`` (kg)
+    is at most ``max_sag`` (m); ``weights`` unchanged if they already keep it.
+
+    The deflection gain of an LQR tuned for comfort is negative (it cancels part of ``k_s``, so the body sags
+    more under a load); a larger travel weight ``q_t`` raises it. The factor on ``q_t`` is found by bisection on
+    its logarithm (1 to 10⁸, to 0.1 % of the factor).
+    """
+    if not isinstance(weights, LQRWeights):
+        raise ValueError("weights must be an LQRWeights")
+    limit = positive("max_sag", max_sag)
+    non_negative("payload", payload)
+
+    def sag(factor: float) -> float:
+        w = replace(weights, travel=max(weights.travel, 1.0) * factor) if factor > 1 else weights
+        return static_sag(params, lqr(params, w), payload)
+
+    if sag(1.0) <= limit:
+        return weights
+    lo, hi = 0.0, 8.0
+    if sag(10 ** hi) > limit:
+        raise ValueError(f"no travel weight keeps the static sag under {payload:g} kg within {1e3 * limit:g} mm")
+    while hi - lo > 4.3e-4:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if sag(10 ** mid) > limit else (lo, mid)
+    return replace(weights, travel=max(weights.travel, 1.0) * 10 ** hi)
+
+
+def levelled_lqr(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeights(), payload: float = PAYLOAD,
+                 max_sag: float = LEVELLING_SAG) -> Controller:
+    """The LQR of :func:`levelled_weights`: the static sag under ``payload`` (kg) kept within ``max_sag`` (m)."""
+    return lqr(params, levelled_weights(params, weights, payload, max_sag))

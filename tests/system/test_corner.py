@@ -1,0 +1,145 @@
+"""The corner as a whole: energy balance, the road-power invariant for any car, the thermal fixed point,
+the static sag against closed forms and the limits."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from suspension.machine.design import reevaluate
+from suspension.system.control_lqr import LQRWeights, levelled_lqr, lqr
+from suspension.system.corner import Corner, evaluate, road_power_of
+from suspension.system.corner_actuator import actuator, per_turn_resistance
+from suspension.system.corner_static import GRAVITY, static_sag
+from suspension.vehicle.quarter_car import TABLE_I, QuarterCar
+from suspension.vehicle.road import ISO8608_CLASSES, ISO8608_N0
+
+STATIC_LAWS = ("passive", "skyhook", "groundhook", "hybrid", "lqr")
+
+
+def closed_form_road_power(car, road_class, speed_kmh):
+    """π² k_t G_d(n0) n0² V: the mean power a white-velocity road (ISO 8608, w = 2) feeds any quarter car."""
+    return math.pi ** 2 * car.tyre_stiffness * ISO8608_CLASSES[road_class] * ISO8608_N0 ** 2 * speed_kmh / 3.6
+
+
+@pytest.mark.parametrize("design", ["prototype", "water"])
+@pytest.mark.parametrize("name", ["passive", "skyhook", "lqr"])
+def test_battery_is_mechanical_plus_copper_plus_drive(design, name):
+    r = evaluate(Corner(design=design, controller=name), "C", 72)
+    parts = r.mechanical_power + r.copper_loss + r.drive_loss
+    assert r.battery_power == pytest.approx(parts, rel=0.01, abs=0.01)
+    assert r.copper_loss == pytest.approx(r.resistance * (r.force_rms / r.force_constant) ** 2, rel=1e-3)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(ms=st.floats(150, 600), mu=st.floats(25, 80), ks=st.floats(1.2e4, 4e4), kt=st.floats(1.2e5, 3e5),
+       b=st.floats(500, 3000), damper=st.sampled_from([0.0, 400.0]), name=st.sampled_from(STATIC_LAWS),
+       road=st.sampled_from([("B", 50.0), ("C", 72.0), ("D", 100.0)]))
+def test_suspension_absorbs_the_road_power_for_any_car(ms, mu, ks, kt, b, damper, name, road):
+    """Whatever the car, the law and a parallel damper, the actuator and damper absorb π² k_t G_d(n0) n0² V."""
+    car = QuarterCar(sprung_mass=ms, unsprung_mass=mu, spring_stiffness=ks, tyre_stiffness=kt, damping=b)
+    try:
+        r = evaluate(Corner(car=car, design="forced-air", controller=name, damper=damper), *road)
+    except ValueError as e:     # a law that levelling or stability refuses on this car is not a counterexample
+        assert "unstable" in str(e) or "travel weight" in str(e)
+        return
+    assert r.suspension_absorbed == pytest.approx(closed_form_road_power(car, *road), rel=0.015)
+    assert road_power_of(r) == pytest.approx(closed_form_road_power(car, *road), rel=1e-9)
+
+
+def test_table_i_road_power_is_96_W_on_class_c_at_72():
+    r = evaluate(Corner(controller="skyhook"), "C", 72)
+    assert r.suspension_absorbed == pytest.approx(96.01, abs=0.05)
+    assert r.mechanical_power == pytest.approx(-r.suspension_absorbed)
+
+
+def test_temperatures_are_the_fixed_point_of_the_duty():
+    """Re-rating the design at the duty's RMS force gives back the reported temperatures, and the copper loss
+    is the thermal network's at them."""
+    c = Corner(design="water", controller="skyhook")
+    r = evaluate(c, "C", 72)
+    d = reevaluate(c.actuator.design, force=r.force_rms, speed=r.velocity_rms, ambient=c.ambient)
+    assert d.winding_temperature == pytest.approx(r.winding_temperature, abs=0.2)
+    assert d.magnet_temperature == pytest.approx(r.magnet_temperature, abs=0.2)
+    assert r.copper_loss == pytest.approx(d.copper_loss, rel=0.01)
+    assert r.iterations >= 2
+
+
+def test_winding_meets_the_bus_at_rated_force_and_speed():
+    """K_Φ·1.2 m/s + R·(1000 N/K_Φ) ≤ 50 V at the rated winding temperature, and one more turn would not."""
+    a = actuator("water")
+    d = a.design
+    k1 = d.poles * d.force_per_ampere_turn
+    volts = lambda n: n * (k1 * 1.2 + per_turn_resistance(d, d.winding_temperature) * d.force / k1)  # noqa: E731
+    assert volts(a.turns) <= 50.0 < volts(a.turns + 1)
+    assert 14.0 < a.turns * k1 < 18.0          # the review's "about 16 N/A" at 50 V
+
+
+def test_light_design_pays_in_copper():
+    proto = evaluate(Corner(design="prototype", controller="skyhook"), "C", 72)
+    water = evaluate(Corner(design="water", controller="skyhook"), "C", 72)
+    assert water.copper_loss > 2.5 * proto.copper_loss
+    assert water.battery_power > 0 > proto.battery_power
+
+
+def test_low_bus_makes_the_voltage_bind():
+    r = evaluate(Corner(design="natural", controller="skyhook", bus_voltage=24.0), "D", 100)
+    assert r.voltage_ratio > 1 and not r.within_limits and r.utilisation["bus voltage"] > 1
+
+
+def test_within_limits_is_every_utilisation_at_most_one():
+    r = evaluate(Corner(design="forced-air", controller="skyhook"), "C", 72)
+    assert r.within_limits == (max(r.utilisation.values()) <= 1)
+    assert r.binding == max(r.utilisation, key=r.utilisation.get)
+
+
+# ------------------------------------------------------------------ static sag
+
+
+@pytest.mark.parametrize("payload", [0.0, 50.0, 100.0, 250.0])
+def test_passive_sag_is_weight_over_spring(payload):
+    from suspension.system.control_laws import passive, skyhook
+
+    for law in (passive(), skyhook()):
+        assert static_sag(TABLE_I, law, payload) == pytest.approx(payload * GRAVITY / TABLE_I.spring_stiffness)
+
+
+def test_lqr_sag_against_its_gains_closed_form():
+    """F = -K1 (z_s - z_u) - K2 (z_u - z_r): -(k_s + K1) δ - K2 z_u = W with z_u = -W/k_t."""
+    ctrl = lqr(TABLE_I, LQRWeights())
+    K1, K2 = ctrl.info["design"].K[0, :2]
+    W = 100 * GRAVITY
+    zu = -W / TABLE_I.tyre_stiffness
+    delta = -(W + K2 * zu) / (TABLE_I.spring_stiffness + K1)
+    assert static_sag(TABLE_I, ctrl) == pytest.approx(-delta, rel=1e-9)
+    assert -delta == pytest.approx(0.230, abs=0.002)   # the review's 230 mm
+
+
+@pytest.mark.parametrize("stroke", [0.16, 0.18])
+def test_levelled_lqr_keeps_sag_within_half_the_stroke(stroke):
+    ctrl = levelled_lqr(TABLE_I, max_sag=stroke / 2)
+    assert static_sag(TABLE_I, ctrl) <= stroke / 2 + 1e-6
+    assert static_sag(TABLE_I, ctrl) >= 0.98 * stroke / 2      # the least travel weight that does it
+
+
+def test_corner_lqr_is_levelled_for_its_actuator():
+    r = evaluate(Corner(design="natural", controller="lqr"), "C", 72)
+    assert r.static_sag <= actuator("natural").stroke / 2 + 1e-6 and r.utilisation["sag"] <= 1 + 1e-6
+
+
+@pytest.mark.parametrize("kwargs, word", [
+    ({"design": "steel"}, "design"), ({"controller": "pid"}, "controller"), ({"device": "triac"}, "device"),
+    ({"bus_voltage": -5}, "bus_voltage"), ({"cooling": "oil"}, "cooling"), ({"damper": -1.0}, "damper"),
+    ({"ambient": 300.0}, "ambient"), ({"car": "Table I"}, "car"),
+])
+def test_bad_corner_raises_value_error_naming_it(kwargs, word):
+    with pytest.raises(ValueError, match=word):
+        Corner(**kwargs)
+
+
+def test_bad_road_and_speed_raise_before_work():
+    with pytest.raises(ValueError, match="road"):
+        evaluate(Corner(), "Z", 72)
+    with pytest.raises(ValueError, match="speed_kmh"):
+        evaluate(Corner(), "C", np.inf)
