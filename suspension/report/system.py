@@ -22,7 +22,7 @@ from pathlib import Path
 import tomllib
 
 from ..system.control import CONTROLLERS
-from ..system.corner import ROW_FIELDS, Corner, evaluate
+from ..system.corner import ROW_FIELDS, Corner, evaluate_cached
 from ..system.corner_actuator import DESIGNS
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
 from ..vehicle.road import ISO8608_CLASSES
@@ -99,7 +99,7 @@ def system_rows(car: QuarterCar = TABLE_I, roads=DEFAULT_ROADS, designs=DESIGNS,
                 device: str = "igbt") -> list[dict]:
     """The rows (exactly :data:`~suspension.system.corner.ROW_FIELDS`), road by road, design by design."""
     corners = [Corner(car=car, design=d, controller=c, device=device) for d in designs for c in controllers]
-    return [evaluate(corner, k, s).row() for k, s in roads for corner in corners]
+    return [evaluate_cached(corner, k, s).row() for k, s in roads for corner in corners]
 
 
 def format_table(rows: list[dict], fields=ROW_FIELDS) -> str:

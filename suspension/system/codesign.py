@@ -11,7 +11,8 @@ per corner, comfort ``a_w`` in m/s²).
 * **Duty design** (:func:`duty_design`): the road loop hardly depends on the actuator (only through the
   current-loop bandwidth), so the duty — force, relative speed and deflection over one period of each road —
   is computed once with a reference corner. A candidate geometry (chapter 6's design vector) is then sized
-  for the duty's RMS force and speed by :func:`suspension.machine.design.evaluate` (thermal network at the
+  for the duty's RMS force and speed over the mix (time-weighted: the thermal time constants are hours, so
+  the winding follows the mean loss of a mixed drive — an assumption a long stretch of the worst road breaks) by :func:`suspension.machine.design.evaluate` (thermal network at the
   duty), wound for the bus at the duty's peak force and speed, and billed with the drive model
   (:func:`~suspension.system.control_energy.drive_power`) over the same waveforms. The search is a scrambled
   Sobol sample of the design vector (scipy), deterministic for its seed, over the scalar ``machine.design``
@@ -37,12 +38,13 @@ from ..vehicle.road import iso8608_road
 from .control import CONTROLLERS
 from .control_energy import Drive, drive_power
 from .control_laws import closed_loop, frequency_responses
-from .corner import Corner, CornerResult, evaluate, law
+from .corner import Corner, CornerResult, evaluate_cached, law
 from .corner_actuator import DESIGNS, EXTERNAL_INDUCTANCE, bus_turns, per_turn_resistance
 
 ROAD_MIX = (("B", 100.0, 0.5), ("C", 72.0, 0.35), ("D", 50.0, 0.15))
 """(ISO 8608 class, km/h, share of the distance): half the distance on good roads at 100 km/h, a third on
-average roads at 72 km/h, the rest on poor roads at 50 km/h (*design*, not a measured mix)."""
+average roads at 72 km/h, the rest on poor roads at 50 km/h (*design*, not a measured mix; the report's class D
+at 100 km/h is left out because no design keeps the 50 V bus there)."""
 
 DISTANCE = 100e3
 """m: energies are per 100 km."""
@@ -75,7 +77,7 @@ def front(designs=DESIGNS, controllers=CONTROLLERS, mix=ROAD_MIX, car=None) -> l
     for d in designs:
         for c in controllers:
             corner = Corner(design=d, controller=c) if car is None else Corner(car=car, design=d, controller=c)
-            res = [evaluate(corner, k, v) for k, v, _ in mix]
+            res = [evaluate_cached(corner, k, v) for k, v, _ in mix]
             m = combine(res, mix)
             rows.append({"design": d, "controller": c, "actuator_mass_kg": corner.actuator.mass, **m})
     keys = ("actuator_mass_kg", "energy_Wh_per_100km", "a_w")
@@ -98,15 +100,20 @@ class Duty:
     deflection: tuple
     mechanical: tuple
 
+    def _time_rms(self, signals) -> float:
+        hours = [s / v for _, v, s in self.mix]
+        return float(np.sqrt(sum(h * np.mean(y ** 2) for h, y in zip(hours, signals)) / sum(hours)))
+
     @property
     def force_rms(self) -> float:
-        """The largest RMS force over the mix's roads, N (the thermal duty a design must carry)."""
-        return max(float(np.sqrt(np.mean(F ** 2))) for F in self.force)
+        """RMS force over the mix, weighted by the time on each road, N: the thermal duty a design must carry
+        (the thermal time constants are hours, so the winding follows the mean loss of a mixed drive)."""
+        return self._time_rms(self.force)
 
     @property
     def speed_rms(self) -> float:
-        """The largest RMS relative speed, m/s."""
-        return max(float(np.sqrt(np.mean(v ** 2))) for v in self.v_rel)
+        """RMS relative speed over the mix (time-weighted), m/s."""
+        return self._time_rms(self.v_rel)
 
     @property
     def force_peak(self) -> float:

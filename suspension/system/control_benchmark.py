@@ -48,8 +48,10 @@ PUBLISHED = {
 }
 """What the example states, as far as it is known here without MATLAB.
 
-``gamma``: the three ``γ`` the example's ``hinfsyn`` run prints, to two decimals as recalled from the
-example page (0.94, 0.67, 0.89; not re-checkable here). ``gamma_lmi_forum``: the values a user
+``gamma``: the three ``γ`` of the example's ``hinfsyn`` run as its own script states them, "The three
+controllers achieve closed-loop H∞ norms of 0.94, 0.67 and 0.89, respectively" (MathWorks, Robust Control
+Toolbox example "Robust Control of an Active Suspension", the comment after its ``hinfsyn`` loop; MATLAB
+cannot be run here to print more digits). ``gamma_lmi_forum``: the values a user
 reports for the same script run with ``hinfsyn(...,'METHOD','lmi')`` on MATLAB Answers (question
 436176, "What is the purpose of Gmin and Gmax value in Hinfinty controller", 2018): an
 independent, citable record. The two zeros (rad/s) are those the example quotes: the road → body

@@ -10,10 +10,12 @@ drives it over an ISO 8608 road at a speed:
 * the loop is linear (phasors of every output over the road's lines, RMS by Parseval, one period by
   inverse FFT for peaks and for the drive's power; :func:`suspension.system.control.evaluate`'s method);
 * the actuator's force constant and resistance depend on the magnet and winding temperatures, which depend
-  on the copper loss, which depends on them: the duty's RMS force is fed to the design's thermal network
-  (:func:`suspension.machine.design.reevaluate`, the winding resistance iterated there with its temperature)
-  and the loop is re-evaluated with the hot ``K_Φ`` and ``R`` until the winding temperature moves by less
-  than :data:`TEMPERATURE_TOLERANCE` (a fixed point);
+  on the copper loss, which depends on them: with two phases in quadrature the mean copper loss is
+  ``R (F_rms/K_Φ)²``; it is fed to the design's thermal network
+  (:func:`suspension.machine.thermal.steady_state`, which iterates the winding resistance with its
+  temperature) with the armature's iron-loss bound at the RMS relative speed, ``K_Φ`` follows the magnets'
+  remanence at their temperature, and the loop is re-evaluated with the hot ``K_Φ`` and ``R`` until the
+  winding temperature moves by less than :data:`TEMPERATURE_TOLERANCE` (a fixed point);
 * the energy bill: mechanical power ``⟨F v⟩`` (negative when the actuator absorbs), copper ``⟨R i²⟩``,
   semiconductor conduction and switching losses; battery = bridge output + device losses, and the bridge
   output is mechanical + copper over a period (the inductor's energy averages out);
@@ -38,9 +40,10 @@ import math
 import numpy as np
 
 from .._validate import choice, finite, non_negative, positive
-from ..machine.design import AMBIENT, Design, reevaluate
+from ..machine.design import ARMATURE_FLUX_DENSITY, AMBIENT, FORCE, thermal_geometry
+from ..machine.sizing import LAMINATION_DENSITY
 from ..machine.magnets import grade
-from ..machine.thermal import COOLINGS
+from ..machine.thermal import COOLINGS, ThermalRunaway, iron_loss_bound, steady_state
 from ..vehicle.comfort import weighting_gain
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
 from ..vehicle.ride import synthesize
@@ -206,28 +209,64 @@ def _rms(Y: np.ndarray) -> float:
     return float(math.sqrt(np.sum(np.abs(Y) ** 2) / 2))
 
 
-def _drive(act: Actuator, duty: Design, corner: Corner) -> Drive:
-    """The drive with the actuator's ``K_Φ`` and ``R`` at the duty's magnet and winding temperatures."""
-    return Drive(force_constant=act.force_constant(duty), resistance=act.resistance(duty.winding_temperature),
-                 inductance=act.inductance, pole_pitch=duty.pitch, bus_voltage=corner.bus_voltage,
-                 rated_force=act.design.force, stroke=act.stroke, device=corner.device)
+@dataclass(frozen=True)
+class _Duty:
+    """The actuator's state at a duty: temperatures (°C), force per ampere-turn (N/A-turn), losses (W)."""
+
+    winding: float
+    hot_spot: float
+    magnet: float
+    force_per_ampere_turn: float
+    copper_loss: float
+    runaway: bool
+
+
+def _drive(act: Actuator, st: _Duty, corner: Corner) -> Drive:
+    """The drive with the actuator's ``K_Φ`` and ``R`` at the duty's magnet and winding temperatures; its
+    current-loop bandwidth is taken at Table IV's 1000 N for every design."""
+    d = act.design
+    return Drive(force_constant=act.turns * d.poles * st.force_per_ampere_turn,
+                 resistance=act.resistance(st.winding), inductance=act.inductance, pole_pitch=d.pitch,
+                 bus_voltage=corner.bus_voltage, rated_force=FORCE, stroke=act.stroke, device=corner.device)
+
+
+def _rated(act: Actuator) -> _Duty:
+    d = act.design
+    return _Duty(d.winding_temperature, d.hot_spot, d.magnet_temperature, d.force_per_ampere_turn, d.copper_loss,
+                 d.winding_temperature >= RUNAWAY)
+
+
+def _thermal(act: Actuator, corner: Corner, force_rms: float, speed_rms: float, prev: _Duty) -> _Duty:
+    """Steady temperatures at the duty: copper loss at 20 °C from the RMS force with ``K_Φ`` at the previous
+    magnet temperature, the thermal network (which iterates the resistance with the winding temperature,
+    :func:`~suspension.machine.thermal.steady_state`), the iron-loss bound at the RMS relative speed."""
+    d = act.design
+    g = grade(d.magnet)
+    k1 = d.poles * prev.force_per_ampere_turn
+    p20 = act.per_turn_resistance(20.0) * (force_rms / k1) ** 2
+    arm = math.pi * (d.armature_radius ** 2 - d.bore_radius ** 2) * d.coils * d.pitch / 2 * LAMINATION_DENSITY
+    pfe = iron_loss_bound(arm, max(speed_rms, 1e-6), d.pitch, ARMATURE_FLUX_DENSITY)
+    try:
+        st = steady_state(thermal_geometry(d), d.cooling, p20, corner.ambient, 20.0, pfe)
+    except ThermalRunaway:
+        return _Duty(RUNAWAY, RUNAWAY, RUNAWAY, prev.force_per_ampere_turn, math.inf, True)
+    br = lambda T: g.remanence_at(min(max(T, g.valid_min), g.valid_max))  # noqa: E731
+    fpa = d.force_per_ampere_turn * br(st.magnet) / br(d.magnet_temperature)
+    return _Duty(st.winding, st.temperatures["hot spot"], st.magnet, fpa, st.copper_loss, False)
 
 
 @lru_cache(maxsize=128)
 def law(corner: Corner) -> Controller:
-    """The corner's controller, designed on its car with the drive at the design's rated temperatures
-    (the H∞ law at that current-loop bandwidth; the plant's bandwidth then follows the duty); the LQR is
+    """The corner's controller, designed on its car (the H∞ law once, at the prototype drive's current-loop
+    bandwidth, whatever the actuator: the plant's bandwidth then follows the actuator and the duty); the LQR is
     levelled for the corner's payload and half the actuator's stroke
     (:func:`~suspension.system.control_lqr.levelled_lqr`)."""
     act = corner.actuator
     if corner.controller == "lqr":
         return levelled_lqr(corner.car, payload=corner.payload, max_sag=act.stroke / 2)
-    return controller(corner.controller, corner.car, _drive(act, act.design, corner))
-
-
-def _thermal(act: Actuator, corner: Corner, force_rms: float, speed_rms: float) -> Design:
-    kw = {"ambient": corner.ambient, "force": max(force_rms, 1e-3), "speed": max(speed_rms, 1e-6)}
-    return reevaluate(act.design, **kw)
+    if corner.controller == "hinf":
+        return controller("hinf", corner.car)
+    return controller(corner.controller, corner.car, _drive(act, _rated(act), corner))
 
 
 def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72.0, count: int = 400,
@@ -268,7 +307,7 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
     f = rd.frequencies
     base = rd.amplitude * np.exp(1j * rd.phase)
     Wk = weighting_gain(f, "Wk")
-    duty = _thermal(act, corner, 0.5 * act.design.force, 0.3)
+    duty = _rated(act)
     t_prev = math.inf
     for it in range(1, MAX_ITERATIONS + 1):
         drive = _drive(act, duty, corner)
@@ -278,10 +317,10 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
         H = frequency_responses(ss, f, ("a_s", "deflection", "tyre_load", "force", "v_rel"))
         Y = {k: base * h for k, h in H.items()}
         force_rms, v_rms = _rms(Y["force"]), _rms(Y["v_rel"])
-        duty = _thermal(act, corner, force_rms, v_rms)
-        if duty.winding_temperature >= RUNAWAY or abs(duty.winding_temperature - t_prev) < TEMPERATURE_TOLERANCE:
+        duty = _thermal(act, corner, force_rms, v_rms, duty)
+        if duty.runaway or abs(duty.winding - t_prev) < TEMPERATURE_TOLERANCE:
             break
-        t_prev = duty.winding_temperature
+        t_prev = duty.winding
     drive = _drive(act, duty, corner)
     t, F = synthesize(rd, Y["force"])
     _, vr = synthesize(rd, Y["v_rel"])
@@ -289,20 +328,22 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
     p = drive_power(drive, t, F, vr, x, regeneration)
     damper_power = corner.damper * float(np.mean(vr * vr))
     st = static_state(corner.car, ctrl, corner.payload)
-    runaway = duty.winding_temperature >= RUNAWAY
-    g = duty.constraints
-    winding_limit = duty.winding_temperature - 100 * g[2]
-    hot_limit = duty.hot_spot - 100 * g[3]
-    magnet_limit = duty.magnet_temperature - 100 * g[4]
-    margin = act.demag_margin_at(duty.magnet_temperature)
-    knee = abs(grade(act.design.magnet).knee_field_at(min(duty.magnet_temperature, 200.0)))
+    runaway = duty.runaway
+    rated = act.design
+    g = rated.constraints
+    # the limits of the rated design (its constraints are (T - limit)/100 K)
+    winding_limit = rated.winding_temperature - 100 * g[2]
+    hot_limit = rated.hot_spot - 100 * g[3]
+    magnet_limit = rated.magnet_temperature - 100 * g[4]
+    margin = act.demag_margin_at(duty.magnet)
+    knee = abs(grade(rated.magnet).knee_field_at(min(duty.magnet, 200.0)))
     rise = lambda T, lim: (T - corner.ambient) / max(lim - corner.ambient, 1e-9)  # noqa: E731
     use = {"stroke": float(np.ptp(x)) / act.stroke, "force": float(np.abs(F).max()) / act.peak_force,
            "bus voltage": p["voltage_ratio"],
-           "winding temperature": math.inf if runaway else rise(duty.winding_temperature, winding_limit),
+           "winding temperature": math.inf if runaway else rise(duty.winding, winding_limit),
            "hot spot": math.inf if runaway else rise(duty.hot_spot, hot_limit),
-           "magnet temperature": math.inf if runaway else rise(duty.magnet_temperature, magnet_limit),
-           "demagnetisation": (knee - margin) / knee if math.isfinite(margin) else math.inf,
+           "magnet temperature": math.inf if runaway else rise(duty.magnet, magnet_limit),
+           "demagnetisation": (knee - margin) / knee if math.isfinite(margin) and knee > 0 else math.inf,
            "sag": st["sag"] / (act.stroke / 2)}
     binding = max(use, key=use.get)
     return CornerResult(
@@ -312,12 +353,18 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
         current_peak=float(np.abs(F).max()) / drive.force_constant, velocity_rms=v_rms,
         copper_loss=p["copper"], drive_loss=p["conduction"] + p["switching"], mechanical_power=p["mechanical"],
         damper_power=damper_power, suspension_absorbed=damper_power - p["mechanical"], battery_power=p["battery"],
-        winding_temperature=duty.winding_temperature, hot_spot=duty.hot_spot,
-        magnet_temperature=duty.magnet_temperature, insulation_limit=duty.insulation_limit,
+        winding_temperature=duty.winding, hot_spot=duty.hot_spot,
+        magnet_temperature=duty.magnet, insulation_limit=rated.insulation_limit,
         winding_limit=winding_limit, magnet_limit=magnet_limit, demag_margin=margin, static_sag=st["sag"],
         holding_force=st["holding_force"], force_constant=drive.force_constant, resistance=drive.resistance,
         voltage_ratio=p["voltage_ratio"], iterations=it, utilisation=use,
         within_limits=bool(max(use.values()) <= 1.0), binding=binding)
+
+
+@lru_cache(maxsize=512)
+def evaluate_cached(corner: Corner, road: str = "C", speed_kmh: float = 72.0) -> CornerResult:
+    """:func:`evaluate` remembered for an ISO 8608 class and speed (a corner is immutable)."""
+    return evaluate(corner, road, float(speed_kmh))
 
 
 def evaluate_many(corners, roads=(("B", 50.0), ("C", 72.0), ("D", 100.0))) -> list[CornerResult]:
@@ -325,7 +372,7 @@ def evaluate_many(corners, roads=(("B", 50.0), ("C", 72.0), ("D", 100.0))) -> li
     corners, roads = list(corners), list(roads)
     if not 1 <= len(corners) * len(roads) <= 2000:
         raise ValueError(f"1 to 2000 evaluations, got {len(corners) * len(roads)}")
-    return [evaluate(c, k, s) for k, s in roads for c in corners]
+    return [evaluate_cached(c, k, s) for k, s in roads for c in corners]
 
 
 def road_power_of(result: CornerResult) -> float:

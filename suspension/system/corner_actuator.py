@@ -47,7 +47,8 @@ class Actuator:
     name : str
         Key of :data:`DESIGNS`.
     design : Design
-        The design as rated, at its cooling (force ``design.force`` N, its temperatures °C).
+        The design as rated, at its cooling (force ``design.force`` N, its temperatures °C): chapter 6's designs
+        at 1000 N, the prototype at its continuous rating with natural convection.
     turns : int
         Turns per coil.
     stroke : float
@@ -140,7 +141,7 @@ def actuator(name: str, bus_voltage: float = 50.0, cooling: str | None = None) -
     study = load_study()
     if name == "prototype":
         p = study["prototype"]
-        base = reevaluate(p, force=1000.0, cooling=cooling or p.cooling)
+        base = p if cooling in (None, p.cooling) else reevaluate(p, cooling=cooling)
         turns = prototype().turns if U == 50.0 else max(1, math.floor(prototype().turns * U / 50.0))
         return Actuator(name, base, turns, prototype().stroke, p.force,
                         1e3 * (p.demag_margin if p.demag_margin is not None else math.nan), p.magnet_temperature)
