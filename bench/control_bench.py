@@ -23,7 +23,7 @@ def main(repeats: int = 2) -> None:
 
     print(f"import control                    {time.perf_counter() - t0:6.2f} s")
     from suspension.system import control as C
-from suspension.report import control as R
+    from suspension.report import control as R
     from suspension.system import control_benchmark as cb
     from suspension.system.control_hinf import closed_loop_norm, generalized_plant, synthesize
 
