@@ -7,7 +7,10 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from suspension.machine.design import reevaluate
+from suspension.machine.design import ARMATURE_FLUX_DENSITY, thermal_geometry
+from suspension.machine.magnets import grade
+from suspension.machine.sizing import LAMINATION_DENSITY
+from suspension.machine.thermal import iron_loss_bound, steady_state
 from suspension.system.control_lqr import LQRWeights, levelled_lqr, lqr
 from suspension.system.corner import Corner, evaluate, road_power_of
 from suspension.system.corner_actuator import actuator, per_turn_resistance
@@ -37,14 +40,17 @@ def test_battery_is_mechanical_plus_copper_plus_drive(design, name):
        b=st.floats(500, 3000), damper=st.sampled_from([0.0, 400.0]), name=st.sampled_from(STATIC_LAWS),
        road=st.sampled_from([("B", 50.0), ("C", 72.0), ("D", 100.0)]))
 def test_suspension_absorbs_the_road_power_for_any_car(ms, mu, ks, kt, b, damper, name, road):
-    """Whatever the car, the law and a parallel damper, the actuator and damper absorb π² k_t G_d(n0) n0² V."""
+    """Whatever the car, the law and a parallel damper, the actuator and damper absorb π² k_t G_d(n0) n0² V.
+
+    The closed form holds for a white road velocity of infinite band; the synthesised road has 400 lines over
+    0.011–2.83 cycles/m, which for the softest, lightest cars drawn here costs up to 2 %: hence 3 %."""
     car = QuarterCar(sprung_mass=ms, unsprung_mass=mu, spring_stiffness=ks, tyre_stiffness=kt, damping=b)
     try:
         r = evaluate(Corner(car=car, design="forced-air", controller=name, damper=damper), *road)
     except ValueError as e:     # a law that levelling or stability refuses on this car is not a counterexample
         assert "unstable" in str(e) or "travel weight" in str(e)
         return
-    assert r.suspension_absorbed == pytest.approx(closed_form_road_power(car, *road), rel=0.015)
+    assert r.suspension_absorbed == pytest.approx(closed_form_road_power(car, *road), rel=0.03)
     assert road_power_of(r) == pytest.approx(closed_form_road_power(car, *road), rel=1e-9)
 
 
@@ -55,14 +61,23 @@ def test_table_i_road_power_is_96_W_on_class_c_at_72():
 
 
 def test_temperatures_are_the_fixed_point_of_the_duty():
-    """Re-rating the design at the duty's RMS force gives back the reported temperatures, and the copper loss
-    is the thermal network's at them."""
+    """The thermal network fed the copper loss of the reported force constant and RMS force gives back the
+    reported temperatures and loss, and the force constant follows the magnets' remanence at their temperature."""
     c = Corner(design="water", controller="skyhook")
     r = evaluate(c, "C", 72)
-    d = reevaluate(c.actuator.design, force=r.force_rms, speed=r.velocity_rms, ambient=c.ambient)
-    assert d.winding_temperature == pytest.approx(r.winding_temperature, abs=0.2)
-    assert d.magnet_temperature == pytest.approx(r.magnet_temperature, abs=0.2)
-    assert r.copper_loss == pytest.approx(d.copper_loss, rel=0.01)
+    a = c.actuator
+    d = a.design
+    p20 = a.resistance(20.0) * (r.force_rms / r.force_constant) ** 2
+    arm = math.pi * (d.armature_radius ** 2 - d.bore_radius ** 2) * d.coils * d.pitch / 2 * LAMINATION_DENSITY
+    st = steady_state(thermal_geometry(d), d.cooling, p20, c.ambient, 20.0,
+                      iron_loss_bound(arm, r.velocity_rms, d.pitch, ARMATURE_FLUX_DENSITY))
+    assert st.winding == pytest.approx(r.winding_temperature, abs=0.15)
+    assert st.magnet == pytest.approx(r.magnet_temperature, abs=0.15)
+    assert st.copper_loss == pytest.approx(r.copper_loss, rel=0.005)
+    g = grade(d.magnet)
+    k_rated = a.turns * d.poles * d.force_per_ampere_turn
+    assert r.force_constant / k_rated == pytest.approx(
+        g.remanence_at(r.magnet_temperature) / g.remanence_at(d.magnet_temperature), rel=0.003)
     assert r.iterations >= 2
 
 
