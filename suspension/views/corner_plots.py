@@ -8,11 +8,11 @@ import matplotlib.pyplot as plt
 
 from . import style
 
-POWER_LABELS = ("absorbed from the road", "copper", "bridges", "battery")
+POWER_LABELS = ("from the road", "copper", "bridges", "battery")
 
 
 def plot_power_and_limits(result, axes=None):
-    """Left: the corner's mean powers (W): what the suspension absorbs, copper and bridge losses, and the
+    """Left: the corner's mean powers (W): what the suspension absorbs from the road, copper and bridge losses, and the
     battery (negative = regenerated). Right: each limit's utilisation (value over limit; 1 = at the limit)."""
     if axes is None:
         fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.2), layout="constrained")
@@ -34,7 +34,8 @@ def plot_power_and_limits(result, axes=None):
 
 def plot_front(rows, ax=None):
     """Actuator mass (kg) against the energy per 100 km (Wh) of every design × controller, coloured by
-    comfort ``a_w`` (m/s²); circled: on the front; crosses: breaking a limit on some road of the mix."""
+    comfort ``a_w`` (m/s²); circled: on the front; crosses: breaking a limit on some road of the mix. The energy
+    axis is linear within ±100 Wh and logarithmic beyond."""
     if ax is None:
         _, ax = plt.subplots(figsize=(6.4, 4.0), layout="constrained")
     ok = [r for r in rows if r["within_limits"]]
@@ -47,6 +48,7 @@ def plot_front(rows, ax=None):
     ax.scatter([r["actuator_mass_kg"] for r in front], [r["energy_Wh_per_100km"] for r in front], s=140,
                facecolors="none", edgecolors="k", label="on the front")
     ax.axhline(0, color="k", lw=0.6)
+    ax.set_yscale("symlog", linthresh=100.0)   # linear within ±100 Wh, logarithmic beyond
     ax.set_xlabel("actuator mass (kg)")
     ax.set_ylabel("battery energy (Wh per 100 km, one corner)")
     ax.figure.colorbar(sc, ax=ax, label="$a_w$ over the mix (m/s²)")

@@ -37,7 +37,8 @@ def render_corner(design: str = "prototype", controller: str = "skyhook", road_c
     :data:`~suspension.system.control.CONTROLLERS`, ``speed_kmh`` km/h, ``device`` ``"igbt"`` or ``"mosfet"``.
     """
     r = evaluate_cached(Corner(design=design, controller=controller, device=device), road_class, float(speed_kmh))
-    fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.0), layout="constrained")
+    fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.0), layout="none")  # fixed margins: faster to rasterise
+    fig.subplots_adjust(left=0.15, right=0.98, top=0.86, bottom=0.17, wspace=0.8)
     plot_power_and_limits(r, axes)
     fig.suptitle(f"{design}, {controller}: class {road_class}, {float(speed_kmh):.0f} km/h", fontsize=11)
     return fig, numbers_html(r)
