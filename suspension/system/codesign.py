@@ -30,7 +30,7 @@ import time
 import numpy as np
 
 from .._validate import choice, positive
-from ..machine.design import AMBIENT, BOUNDS, Design, Front, evaluate as evaluate_design, load_study, verify
+from ..machine.design import AMBIENT, BOUNDS, FORCE, Design, Front, evaluate as evaluate_design, load_study, verify
 from ..machine.design_topology import TOPOLOGIES
 from ..machine.thermal import COOLINGS
 from ..vehicle.ride import synthesize
@@ -131,8 +131,8 @@ def duty(controller: str = "skyhook", mix=ROAD_MIX, reference: str = "natural") 
     ctrl = law(corner)
     act = corner.actuator
     d = act.design
-    bw = Drive(act.force_constant(d), act.resistance(d.winding_temperature), act.inductance, d.pitch,
-               rated_force=d.force).bandwidth
+    bw = Drive(force_constant=act.force_constant(d), resistance=act.resistance(d.winding_temperature),
+               inductance=act.inductance, pole_pitch=d.pitch, rated_force=FORCE).bandwidth
     ss = closed_loop(corner.car, ctrl, bw)
     out = {"t": [], "force": [], "v_rel": [], "deflection": [], "mechanical": []}
     for k, v, _ in mix:
@@ -163,7 +163,8 @@ def candidate(topology: str, cooling: str, x, d: Duty, bus_voltage: float = 50.0
     k1, r1 = des.poles * des.force_per_ampere_turn, per_turn_resistance(des, des.winding_temperature)
     for _ in range(3):
         # the phase voltage is nearly proportional to the turns: rescale them to the waveforms' worst ratio
-        drive = Drive(n * k1, n * n * r1, EXTERNAL_INDUCTANCE, des.pitch, bus_voltage, rated_force=des.force)
+        drive = Drive(force_constant=n * k1, resistance=n * n * r1, inductance=EXTERNAL_INDUCTANCE,
+                      pole_pitch=des.pitch, bus_voltage=bus_voltage, rated_force=FORCE)
         powers = [drive_power(drive, t, F, vr, xx) for t, F, vr, xx in zip(d.t, d.force, d.v_rel, d.deflection)]
         ratio = max(p["voltage_ratio"] for p in powers)
         m = max(1, math.floor(n / ratio)) if ratio > 1 else max(n, math.floor(0.999 * n / ratio))
