@@ -97,24 +97,24 @@ class CarLQRWeights:
         object.__setattr__(self, "force", positive("force", self.force))
 
 
+ROAD_CORNER = 2 * math.pi * 0.1
+"""Corner of the road model in the LQR design, rad/s: ``ż_r = -ω_0 z_r + white`` (a design choice; it keeps the
+road's warp, which no corner force can change, a stable mode so that the Riccati equation has a stabilising
+solution)."""
+
+
 def lqr_model(car: FullCar) -> tuple[np.ndarray, ...]:
-    """Design model in ``x' = [d (4), z_u - z_r (4), q̇ (7)]`` (m, m, m/s or rad/s): ``(A, B, G, Cz, Dz)`` with
-    ``ẋ' = A x' + B F + G ż_r`` and cost outputs ``[body accelerations (3), d (4), F_t (4), F (4)] = Cz x' + Dz F``.
-    The road enters through its velocity only (white for ISO 8608 roads of waviness 2)."""
-    M = mass_matrix(car)
-    Mi = np.diag(1.0 / np.diag(M))
-    P = deflection_map(car)
-    Kd = deflection_stiffness(car)
-    kt = car.tyre_stiffness
-    Sel = np.hstack([np.zeros((4, 3)), np.eye(4)])        # z_u from q
-    # forces: springs Pᵀ(-K_d d), tyres on the wheels -k_t (z_u - z_r), actuators Pᵀ F
-    acc_x = np.hstack([-Mi @ P.T @ Kd, -Mi @ Sel.T * kt, np.zeros((7, 7))])
-    A = np.vstack([np.hstack([np.zeros((4, 8)), P]), np.hstack([np.zeros((4, 8)), Sel]), acc_x])
-    B = np.vstack([np.zeros((8, 4)), Mi @ P.T])
-    Gd = np.vstack([np.zeros((4, 4)), -np.eye(4), np.zeros((7, 4))])
-    Cz = np.vstack([acc_x[:3], np.hstack([np.eye(4), np.zeros((4, 11))]),
-                    np.hstack([np.zeros((4, 4)), -kt * np.eye(4), np.zeros((4, 7))]), np.zeros((4, 15))])
-    Dz = np.vstack([B[8:11], np.zeros((8, 4)), np.eye(4)])
+    """Design model in ``x' = [q (7), q̇ (7), z_r (4)]`` (m, rad, m/s, rad/s, m): ``(A, B, G, Cz, Dz)`` with
+    ``ẋ' = A x' + B F + G ξ`` (``ξ`` white road velocities through the first-order road model of
+    :data:`ROAD_CORNER`) and cost outputs ``[body accelerations (3), d (4), F_t (4), F (4)] = Cz x' + Dz F``."""
+    p = state_space(car)
+    A = np.block([[p.A, p.B_w[:, :4]], [np.zeros((4, 14)), -ROAD_CORNER * np.eye(4)]])
+    B = np.vstack([p.B_u, np.zeros((4, 4))])
+    Gd = np.vstack([np.zeros((14, 4)), np.eye(4)])
+    acc, defl, tyre = slice(3, 6), slice(7, 11), slice(15, 19)
+    Cz = np.vstack([np.hstack([p.C[acc], p.D_w[acc, :4]]), np.hstack([p.C[defl], p.D_w[defl, :4]]),
+                    np.hstack([p.C[tyre], p.D_w[tyre, :4]]), np.zeros((4, 18))])
+    Dz = np.vstack([p.D_u[acc], p.D_u[defl], p.D_u[tyre], np.eye(4)])
     return A, B, Gd, Cz, Dz
 
 
@@ -123,12 +123,13 @@ def lqr_cost(car: FullCar, weights: CarLQRWeights) -> tuple[np.ndarray, np.ndarr
     _, _, _, Cz, Dz = lqr_model(car)
     W = np.diag([weights.heave, weights.pitch, weights.roll] + [weights.travel] * 4 + [weights.tyre] * 4
                 + [weights.force] * 4)
-    return Cz.T @ W @ Cz, Dz.T @ W @ Dz, Cz.T @ W @ Dz
+    Q, R = Cz.T @ W @ Cz, Dz.T @ W @ Dz
+    return (Q + Q.T) / 2, (R + R.T) / 2, Cz.T @ W @ Dz
 
 
 @lru_cache(maxsize=64)
 def lqr_design(car: FullCar = DEFAULT_CAR, weights: CarLQRWeights = CarLQRWeights()) -> np.ndarray:
-    """The gain ``K`` (4×15) with ``F = -K x'`` minimising :func:`lqr_cost`, from
+    """The gain ``K`` (4×18) with ``F = -K x'`` minimising :func:`lqr_cost`, from
     :func:`scipy.linalg.solve_continuous_are` with the cross term (``K = R⁻¹(BᵀP + Nᵀ)``)."""
     if not isinstance(weights, CarLQRWeights):
         raise ValueError("weights must be a CarLQRWeights")
@@ -175,12 +176,7 @@ def full_car_controller(name: str, car: FullCar = DEFAULT_CAR, weights: CarLQRWe
         text = "heave, pitch and roll skyhook at one damping ratio"
     else:
         K = lqr_design(car, CarLQRWeights() if weights is None else weights)
-        Sel = np.zeros((4, 14))
-        Sel[:, 3:7] = np.eye(4)
-        Xmap = np.vstack([np.hstack([deflection_map(car), np.zeros((4, 7))]), Sel,
-                          np.hstack([np.zeros((7, 7)), np.eye(7)])])
-        G_x = -K @ Xmap
-        G_r = K[:, 4:8]
+        G_x, G_r = -K[:, :14], -K[:, 14:]
         text = "LQR on the whole car (full state)"
     if name.endswith("+ff"):
         G_a = _level_feedforward(car, G_x)
