@@ -104,18 +104,30 @@ def simulate(loop: CarLoop, drive: Drive, t: np.ndarray, w: np.ndarray, x0: np.n
     drive_w = w @ Gw.T
     ref_w = w @ Gin.T
     states = np.empty((t.size, 18))
-    clipped = 0
+    # first pass linear (two products a step); where a reference leaves the drive's range, carry on from there
+    # clipping every step
+    A_lin = Phi + Gr @ np.hstack([Gx, np.zeros((4, 4))])
+    B_lin = drive_w + ref_w @ Gr.T
     for k in range(t.size):
         states[k] = X
-        x = X[:14]
-        ref = Gx @ x + ref_w[k]
-        if saturate:
+        X = A_lin @ X + B_lin[k]
+    first = t.size
+    if saturate:
+        ref = states[:, :14] @ Gx.T + ref_w
+        lo, hi = force_range(states[:, :14] @ Prel.T, drive)
+        bad = np.flatnonzero(np.any((ref < lo) | (ref > hi), axis=1))
+        first = int(bad[0]) if bad.size else t.size
+    clipped = 0
+    if first < t.size:
+        X = states[first].copy()
+        for k in range(first, t.size):
+            states[k] = X
+            x = X[:14]
+            ref = Gx @ x + ref_w[k]
             lo, hi = force_range(Prel @ x, drive)
             r = np.minimum(np.maximum(ref, lo), hi)
             clipped += bool(np.any(r != ref))
-        else:
-            r = ref
-        X = Phi @ X + Gr @ r + drive_w[k]
+            X = Phi @ X + Gr @ r + drive_w[k]
     Y = states @ loop.C.T + w @ loop.D.T
     out = {name: Y[:, i] for i, name in enumerate(loop.outputs)}
     out["t"] = t
@@ -195,6 +207,7 @@ def evaluate_road(name: str, road: TwoTrackRoad, car: FullCar = DEFAULT_CAR, dri
         out = simulate(loop, drive, t, w, x0=np.imag(Xk.sum(axis=0)))
         m = _sample_metrics(out, drive, periodic=True)
         m["method"] = "time integration"
+        m["samples"] = out
     else:
         F = np.array([series[f"force_{c}"] for c in CORNERS])
         v = np.array([series[f"v_rel_{c}"] for c in CORNERS])
@@ -208,7 +221,7 @@ def evaluate_road(name: str, road: TwoTrackRoad, car: FullCar = DEFAULT_CAR, dri
              "travel_peak": np.abs(d).max(axis=1), "stroke": np.ptp(d, axis=1),
              "force_rms": np.array([_rms_lines(Y[f"force_{c}"]) for c in CORNERS]), "force_peak": np.abs(F).max(axis=1),
              "powers": powers, "peak_power": float(np.max(np.sum(F * v + drive.resistance * (F / drive.force_constant) ** 2, axis=0))),
-             "clipped": 0.0, "voltage_ratio": ratio, "method": "phasors"}
+             "clipped": 0.0, "voltage_ratio": ratio, "method": "phasors", "samples": {"t": t, **series}}
     return _finish(m, drive)
 
 
@@ -240,11 +253,13 @@ def evaluate_manoeuvre(name: str, manoeuvre: Manoeuvre, car: FullCar = DEFAULT_C
     return _finish(m, drive)
 
 
+@lru_cache(maxsize=128)
 def evaluate(scenario: str, name: str, car: FullCar = DEFAULT_CAR, drive: Drive | None = None,
              road_class: str = ROAD_CLASS, speed_kmh: float = ROAD_SPEED_KMH) -> dict:
     """Scenario ``scenario`` (:data:`SCENARIO_NAMES`) with controller ``name`` (:data:`CONTROLLERS`); the
     road scenario on ISO 8608 ``road_class`` at ``speed_kmh`` (km/h), the others at their
-    :data:`~suspension.vehicle.two_track.SCENARIOS` settings. Adds ``speed_kmh`` to the metrics."""
+    :data:`~suspension.vehicle.two_track.SCENARIOS` settings. Adds ``speed_kmh`` to the metrics. Results are
+    cached (the chapter's table and explorer share them): treat the returned dict as read-only."""
     choice("scenario", scenario, SCENARIO_NAMES)
     choice("controller", name, CONTROLLERS)
     if scenario == "road":
