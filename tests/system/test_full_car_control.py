@@ -80,12 +80,15 @@ def test_front_tyres_take_the_white_velocity_road_power_pi2_kt_Gd_n0sq_V(name, c
     assert absorbed == pytest.approx(powers.sum(), rel=1e-9)
 
 
-def test_rear_tyres_take_the_same_power_when_their_road_is_independent():
-    road = two_track_road("C", 20.0, coherence=0.0, delay=True, count=800)
+def test_rear_tyres_take_the_invariant_power_without_the_delay_and_depart_from_it_with_it():
+    """Without the delay the rear road is the front's present (no correlation with the tyre forces' past), so
+    all four corners take π² k_t G_d n0² V; with it the rear road carries the front's past and the rear
+    corners' power differs (the car's body carries the front input back to them)."""
     expected = math.pi ** 2 * DEFAULT_CAR.tyre_stiffness * ISO8608_CLASSES["C"] * ISO8608_N0 ** 2 * 20.0
-    # the delayed rear road carries the front's past: its power differs from the invariant
-    powers, _ = _corner_powers("skyhook", road)
-    assert abs(powers[2] / expected - 1) > 0.02
+    same, _ = _corner_powers("skyhook", two_track_road("C", 20.0, coherence=0.0, delay=False, count=800))
+    assert same == pytest.approx([expected] * 4, rel=0.01)
+    delayed, _ = _corner_powers("skyhook", two_track_road("C", 20.0, coherence=0.0, delay=True, count=800))
+    assert abs(delayed[2] / expected - 1) > 0.02
 
 
 @pytest.mark.parametrize("name", CONTROLLERS)
