@@ -171,6 +171,19 @@ def _sample_metrics(out: dict, drive: Drive, periodic: bool) -> dict:
             "clipped": out["clipped"], "voltage_ratio": max(p["voltage_ratio"] for p in powers)}
 
 
+def periodic_inputs(loop: CarLoop, road: TwoTrackRoad, W: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One road period for :func:`simulate`: times ``t`` (s), inputs ``w`` (len(t) × 6) from the phasors ``W``
+    (6 × lines) and the linear loop's exact periodic state at ``t = 0``, ``x(0) = Σ Im((jω - A)⁻¹ B W_k)``."""
+    t = synthesize(road.left, W[0])[0]
+    w = np.zeros((t.size, 6))
+    for i in range(6):
+        w[:, i] = synthesize(road.left, W[i])[1]
+    n = loop.A.shape[0]
+    s = 2j * math.pi * road.frequencies
+    Xk = np.linalg.solve(s[:, None, None] * np.eye(n)[None] - loop.A[None], (loop.B @ W).T[..., None])[..., 0]
+    return t, w, np.imag(Xk.sum(axis=0))
+
+
 def evaluate_road(name: str, road: TwoTrackRoad, car: FullCar = DEFAULT_CAR, drive: Drive | None = None) -> dict:
     """Controller ``name`` on a two-track random road: exact phasors, or time integration if a drive saturates.
 
@@ -198,13 +211,8 @@ def evaluate_road(name: str, road: TwoTrackRoad, car: FullCar = DEFAULT_CAR, dri
               for c in CORNERS]
     ratio = max(p["voltage_ratio"] for p in powers)
     if ratio > 1.0:
-        w = np.zeros((t.size, 6))
-        for i in range(4):
-            w[:, i] = synthesize(road.left, W[i])[1]
-        n = loop.A.shape[0]
-        s = 2j * math.pi * f
-        Xk = np.linalg.solve(s[:, None, None] * np.eye(n)[None] - loop.A[None], (loop.B @ W).T[..., None])[..., 0]
-        out = simulate(loop, drive, t, w, x0=np.imag(Xk.sum(axis=0)))
+        t, w, x0 = periodic_inputs(loop, road, W)
+        out = simulate(loop, drive, t, w, x0=x0)
         m = _sample_metrics(out, drive, periodic=True)
         m["method"] = "time integration"
         m["samples"] = out

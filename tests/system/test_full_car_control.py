@@ -12,7 +12,7 @@ import pytest
 
 from suspension.system.full_car_control import (CONTROLLERS, CarLQRWeights, close_loop, frequency_response,
                                                 full_car_controller, is_stable, lqr_cost, lqr_design, lqr_model)
-from suspension.system.full_car_eval import default_drive, evaluate_manoeuvre, simulate
+from suspension.system.full_car_eval import default_drive, evaluate_manoeuvre, periodic_inputs, simulate
 from suspension.vehicle.full_car import CORNERS, DEFAULT_CAR
 from suspension.vehicle.quarter_car import state_space as quarter_state_space
 from suspension.vehicle.response import frequency_response as quarter_response
@@ -120,12 +120,8 @@ def test_time_integration_reproduces_the_phasor_solution_on_a_random_road():
     H = frequency_response(loop, f, ("roll", "force_FL"))
     t, roll = synthesize(road.left, np.einsum("lj,jl->l", H[0], W))
     _, force = synthesize(road.left, np.einsum("lj,jl->l", H[1], W))
-    w = np.zeros((t.size, 6))
-    for i in range(4):
-        w[:, i] = synthesize(road.left, W[i])[1]
-    n = loop.A.shape[0]
-    s = 2j * math.pi * f
-    Xk = np.linalg.solve(s[:, None, None] * np.eye(n)[None] - loop.A[None], (loop.B @ W).T[..., None])[..., 0]
-    out = simulate(loop, DRIVE, t, w, x0=np.imag(Xk.sum(axis=0)), saturate=False)
+    t_sim, w, x0 = periodic_inputs(loop, road, W)
+    assert t_sim == pytest.approx(t)
+    out = simulate(loop, DRIVE, t, w, x0=x0, saturate=False)
     assert np.std(out["roll"]) == pytest.approx(np.std(roll), rel=0.01)
     assert np.std(out["force_FL"]) == pytest.approx(np.std(force), rel=0.01)

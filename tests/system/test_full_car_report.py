@@ -65,3 +65,13 @@ def test_scenario_view_names_every_curve_and_shows_the_numbers():
     assert "passive" in html and "battery" in html
     ax = plot_comparison([scenario_row("brake", c) for c in ("passive", "skyhook")])
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["passive", "skyhook"]
+
+
+def test_a_saturating_road_is_integrated_in_time_with_the_forces_clipped():
+    """Class D at 130 km/h asks the skyhook drives for more than their bus voltage: the road scenario switches
+    to time integration, reports the clipping and leaves the limits."""
+    from suspension.system.full_car_eval import evaluate
+
+    m = evaluate("road", "skyhook", road_class="D", speed_kmh=130.0)
+    assert m["method"] == "time integration" and 0 < m["clipped"] < 1 and not m["within_limits"]
+    assert "voltage" in m["limits"]
