@@ -14,7 +14,9 @@ heights ``z_r`` and the measured accelerations ``a = [a_y, a_x]``:
   ``C_z ż``, ``C_θ θ̇``, ``C_φ φ̇`` distributed to the corners with the least squares of force,
   ``F = T (TᵀT)⁻¹ [..]``. ``C_z = 4C``; ``C_θ`` and ``C_φ`` give pitch and roll the same skyhook damping
   ratio as heave (a design choice; per-corner skyhook gives roll less, because the bars stiffen it);
-* ``lqr`` — the linear-quadratic regulator of the whole car (see :func:`lqr_design`);
+* ``lqr`` — the linear-quadratic regulator of the whole car, on the state ``[q, q̇, z_r]`` with a first-order
+  road model (see :func:`lqr_model` and :func:`lqr_design`): it feeds back the road heights as well, i.e. the
+  tyre deflections, which in practice come from an observer;
 * ``modal+ff``, ``lqr+ff`` — the same plus active roll and pitch compensation: ``G_a`` chosen so that the
   body's heave, pitch and roll are exactly zero in a steady turn or stop (least-squares corner forces).
 

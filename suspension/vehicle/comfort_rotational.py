@@ -2,10 +2,10 @@
 
 ISO 2631-1:1997 weights rotational (roll, pitch, yaw) seat vibration with ``W_e``: the band limits of every
 weighting (high pass 0.4 Hz, low pass 100 Hz, Butterworth, ``Q = 1/√2``) and an acceleration–velocity
-transition with ``f_3 = f_4 = 1`` Hz, ``Q_4 = 0.63`` (the standard's Table 2 parameters; BS 6841 uses the
-same). Above 1 Hz it weights angular *velocity*.
+transition with ``f_3 = f_4 = 1`` Hz, ``Q_4 = 0.63`` (the parameters of the standard's Annex A; BS 6841
+uses the same). Above 1 Hz it weights angular *velocity*.
 
-For comfort (§8.2 with Table 1) the axes at the seat surface are combined as a root sum of squares with
+For comfort (§8.2) the axes at the seat surface are combined as a root sum of squares with
 multiplying factors ``k``: ``k_z = 1`` for the vertical acceleration, ``0.63`` m/rad for roll (r_x),
 ``0.4`` m/rad for pitch (r_y), ``0.2`` m/rad for yaw (r_z):
 
@@ -25,9 +25,9 @@ import numpy as np
 from .._validate import positive
 
 WE = {"f1": 0.4, "f2": 100.0, "f3": 1.0, "f4": 1.0, "Q4": 0.63}
-"""``W_e`` parameters, Hz (ISO 2631-1:1997 Table 2)."""
+"""``W_e`` parameters, Hz (ISO 2631-1:1997, Annex A)."""
 SEAT_FACTORS = {"vertical": 1.0, "roll": 0.63, "pitch": 0.40, "yaw": 0.20}
-"""Multiplying factors ``k`` of the seat-surface axes for comfort (ISO 2631-1 §8.2, Table 1); m/rad for the
+"""Multiplying factors ``k`` of the seat-surface axes for comfort (ISO 2631-1 §8.2); m/rad for the
 rotations (applied to rad/s² to give m/s²)."""
 
 
