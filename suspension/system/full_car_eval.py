@@ -141,8 +141,10 @@ def _limits(drive: Drive, force_rms: np.ndarray, stroke: np.ndarray, voltage_rat
         broken.append(f"RMS force {np.max(force_rms):.0f} N > rated {drive.rated_force:.0f} N")
     if np.max(stroke) > drive.stroke:
         broken.append(f"stroke {1e3 * np.max(stroke):.0f} mm > {1e3 * drive.stroke:.0f} mm")
-    if voltage_ratio > 1.0 or clipped > 0:
-        broken.append("force clipped at the drive's voltage limit")
+    if clipped > 0:
+        broken.append(f"force clipped at the drive's voltage limit in {100 * clipped:.1f} % of the samples")
+    if voltage_ratio > 1.0:
+        broken.append(f"phase voltage {voltage_ratio:.2f} × the usable {drive.bus_voltage:.0f} V bus")
     return "; ".join(broken)
 
 
