@@ -22,6 +22,8 @@ COMMANDS = {
     "control": ("suspension.report.control", "print the controllers' comfort, travel, tyre load and energy"),
     "system": ("suspension.report.system",
                "print the corner as a whole: design × controller × road, from road to battery"),
+    "vehicle": ("suspension.report.full_car",
+                "print the whole car: scenarios × controllers, seat comfort, attitude, corners, battery"),
 }
 
 

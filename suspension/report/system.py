@@ -21,6 +21,7 @@ import json
 from pathlib import Path
 import tomllib
 
+from . import tables
 from ..system.control import CONTROLLERS
 from ..system.corner import ROW_FIELDS, Corner, evaluate_cached
 from ..system.corner_actuator import DESIGNS
@@ -102,12 +103,13 @@ def system_rows(car: QuarterCar = TABLE_I, roads=DEFAULT_ROADS, designs=DESIGNS,
     return [evaluate_cached(corner, k, s).row() for k, s in roads for corner in corners]
 
 
+def _cell(value) -> str:
+    return "yes" if value is True else "no" if value is False else str(value)
+
+
 def format_table(rows: list[dict], fields=ROW_FIELDS) -> str:
-    """Rows as a plain-text table with one header line (a minimal formatter, no index column)."""
-    cells = [[str(f) for f in fields]] + [["yes" if r[f] is True else "no" if r[f] is False else str(r[f])
-                                           for f in fields] for r in rows]
-    widths = [max(len(row[i]) for row in cells) for i in range(len(fields))]
-    return "\n".join("  ".join(c.rjust(w) for c, w in zip(row, widths)) for row in cells)
+    """Rows as a plain-text table with one header line (:func:`suspension.report.tables.format_table`)."""
+    return tables.format_table(rows, [tables.Column(f, fmt=_cell, align=">") for f in fields], rule="")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -132,17 +134,3 @@ def main(as_json: bool = False, car: str | None = None, road: str | None = None,
     head = ("The corner as a whole on ISO 8608 roads (a_w: ISO 2631-1 W_k, m/s²; powers: means, W; battery "
             "negative = regenerated; temperatures at the duty's steady state, °C)\n")
     return head + format_table(rows)
-
-
-def cli(argv: list[str] | None = None) -> int:
-    """``python -m suspension.report.system [options]``: parse, check, print."""
-    parser = argparse.ArgumentParser(prog="python -m suspension system", description=__doc__.splitlines()[0])
-    parser.add_argument("--json", action="store_true", help="print a JSON list of rows")
-    add_arguments(parser)
-    a = parser.parse_args(argv)
-    print(main(as_json=a.json, car=a.car, road=a.road, speed=a.speed, design=a.design, controller=a.controller))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(cli())

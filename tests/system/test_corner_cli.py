@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from suspension.__main__ import main as cli
 from suspension.report import system as S
 from suspension.system.corner import ROW_FIELDS
 from suspension.vehicle.quarter_car import TABLE_I
@@ -73,6 +74,7 @@ def test_bad_arguments_raise_before_any_work(monkeypatch, kwargs, word):
 
 
 def test_cli_parses_its_options(capsys):
-    assert S.cli(["--json", "--road", "C", "--speed", "72", "--design", "water", "--controller", "skyhook"]) == 0
+    argv = ["system", "--json", "--road", "C", "--speed", "72", "--design", "water", "--controller", "skyhook"]
+    assert cli(argv) == 0
     rows = json.loads(capsys.readouterr().out)
     assert len(rows) == 1 and rows[0]["design"] == "water" and rows[0]["battery_power_W"] > 0
