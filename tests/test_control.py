@@ -14,10 +14,12 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
+from suspension.__main__ import COMMANDS
 from suspension.system import control as C
 from suspension.report import control as R
 from suspension.system.control_energy import Drive, drive_power, hysteresis_frequency
-from suspension.system.control_laws import (MEASUREMENTS, Controller, closed_loop, current_loop_bandwidth,
+from suspension.drive.budget import current_loop_bandwidth_rad_s
+from suspension.system.control_laws import (MEASUREMENTS, Controller, closed_loop,
                                              frequency_responses, groundhook, hybrid, is_stable, passive, skyhook,
                                              static_law)
 from suspension.system.control_lqr import LQRWeights, cost_matrices, design_model, expected_cost, lqr, lqr_design
@@ -97,7 +99,8 @@ def test_current_loop_bandwidth_from_the_drive():
     # U KΦ/(L F_r): 50 V × 31.57 N/A / (5 mH × 1000 N) ≈ 316 rad/s (≈ 50 Hz)
     assert DRIVE.bandwidth == pytest.approx(50.0 * DRIVE.force_constant / (5e-3 * 1000.0), rel=1e-12)
     assert 250 < DRIVE.bandwidth < 400
-    assert current_loop_bandwidth(31.57, 5e-3, 100.0, 1000.0) == pytest.approx(2 * current_loop_bandwidth(31.57, 5e-3, 50.0, 1000.0))
+    assert current_loop_bandwidth_rad_s(5e-3, 100.0, 1000.0 / 31.57) == pytest.approx(
+        2 * current_loop_bandwidth_rad_s(5e-3, 50.0, 1000.0 / 31.57))
 
 
 # ------------------------------------------------------------------ LQR
@@ -384,6 +387,7 @@ def test_cli_json():
     assert all(tuple(r) == R.ROW_FIELDS for r in out)
     assert {r["controller"] for r in out} == set(C.CONTROLLERS)
     assert "a_w" in R.main()
+    assert COMMANDS["control"][0] == "suspension.report.control"
 
 
 # ------------------------------------------------------------------ bad input
