@@ -11,14 +11,14 @@
 * ``design`` — a choice of ours (for example rounding to an E12 resistor).
 
 The rows come from the report modules of each domain (:mod:`.vehicle`, :mod:`.drive`, :mod:`.rig`) and
-from :func:`suspension.machine.actuator_fea.table_v_rows`; this module collects, checks and formats them.
+from :func:`suspension.machine.fea.actuator.table_v_rows`; this module collects, checks and formats them.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..machine.actuator_fea import table_v_rows
+from ..machine.fea.actuator import table_v_rows
 from . import tables
 from .drive import converter_rows
 from .rig import workbench_rows

@@ -26,8 +26,7 @@ from scipy.integrate import solve_ivp
 
 from .._validate import choice, non_negative, positive
 from ..drive.converter import TwoPhaseActuator
-from ..machine.actuator_fea import table_v_model
-from ..machine.fem import solve
+from ..machine.fea import solve, table_v_model
 from ..machine.sizing import copper_resistivity, prototype
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 from ..vehicle.response import from_rest
