@@ -35,8 +35,13 @@ $(VENDOR): package.json package-lock.json
 	rm -rf _vendor && mkdir -p _vendor/widgets _vendor/mathjax
 	cp node_modules/@jupyter-widgets/html-manager/dist/* _vendor/widgets/
 	cp node_modules/requirejs/require.js _vendor/widgets/
-	cp -r node_modules/mathjax/es5/tex-chtml.js node_modules/mathjax/es5/input node_modules/mathjax/es5/output \
-	      node_modules/mathjax/es5/ui node_modules/mathjax/es5/a11y _vendor/mathjax/
+	@# MathJax 4 (it breaks long equations to the width of a phone) with its font in _vendor/mathjax/fonts,
+	@# where _config.yml's mathjax3_config points its loader (never the CDN)
+	cp -r node_modules/mathjax/tex-chtml.js node_modules/mathjax/input node_modules/mathjax/output \
+	      node_modules/mathjax/ui node_modules/mathjax/a11y node_modules/mathjax/sre node_modules/mathjax/adaptors _vendor/mathjax/
+	mkdir -p _vendor/mathjax/fonts/mathjax-newcm-font
+	cp -r node_modules/@mathjax/mathjax-newcm-font/chtml node_modules/@mathjax/mathjax-newcm-font/chtml.js \
+	      node_modules/@mathjax/mathjax-newcm-font/package.json _vendor/mathjax/fonts/mathjax-newcm-font/
 	touch $@
 
 setup: $(STAMP) $(VENDOR)

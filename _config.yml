@@ -73,6 +73,12 @@ sphinx:
     html_css_files: [handbook.css]
     html_js_files: [handbook.js]
     mathjax_path: mathjax/tex-chtml.js
+    # MathJax 4: a display equation wider than its column breaks over lines, and inline formulas wrap
+    # with the text, at any width from a 320 px phone up (MathJax 3 had no line breaking); its font
+    # is served from _vendor/mathjax/fonts (the loader's default is a CDN)
+    mathjax3_config:
+      loader: {paths: {fonts: "[mathjax]/fonts"}}
+      output: {displayOverflow: linebreak, linebreaks: {inline: true}}
     nb_ipywidgets_js:
       widgets/require.js: {}
       widgets/config.js: {}

@@ -27,3 +27,93 @@
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", init);
   else init();
 })();
+
+/* 2. On a phone, whatever is wider than the column.
+      - Printed outputs and tables of cell outputs: their text is shrunk step by step, down to 9 px,
+        until they fit.
+      - Tables of the text (errata, markdown tables) with four columns or more, or wider than the
+        column: each row becomes a card (CSS class hb-reflow, labels from the header row).
+      - What is still wider (an equation MathJax cannot break, a very wide output) scrolls inside its
+        box, and gets the scroll cue: the class hb-scrolls (edge shadows, handbook.css) and a one-line
+        hint below it.
+      Run after MathJax has typeset and the widgets have rendered, and again on resize. */
+(function () {
+  const PHONE = 600;
+  const MIN_PX = 9;
+  const column = (e) => (e.parentElement ? e.parentElement.clientWidth : 0);
+
+  function fitText(e) {
+    if (e.dataset.hbFit === undefined) e.dataset.hbFit = getComputedStyle(e).fontSize;
+    e.style.fontSize = "";
+    let size = parseFloat(getComputedStyle(e).fontSize);
+    const box = column(e);
+    while (box > 0 && e.scrollWidth > box + 1 && size > MIN_PX) {
+      size = Math.max(MIN_PX, size - 0.5);
+      e.style.fontSize = size + "px";
+    }
+  }
+
+  function reflow(t) {
+    const head = t.tHead ? [...t.tHead.rows[0].cells].map((c) => c.innerText.trim()) : [];
+    if (!head.length) return false;
+    for (const row of t.tBodies[0] ? t.tBodies[0].rows : []) {
+      [...row.cells].forEach((c, k) => { if (head[k]) c.setAttribute("data-label", head[k]); });
+    }
+    t.classList.add("hb-reflow");
+    return true;
+  }
+
+  function cue(box, on) {
+    box.classList.toggle("hb-scrolls", on);
+    const next = box.nextElementSibling;
+    const has = next && next.classList && next.classList.contains("hb-scroll-hint");
+    if (on && !has) {
+      const hint = document.createElement("span");
+      hint.className = "hb-scroll-hint";
+      hint.setAttribute("aria-hidden", "true");
+      box.after(hint);
+    } else if (!on && has) {
+      next.remove();
+    }
+  }
+
+  function scroller(e) {
+    // the element whose box scrolls: an equation's container, a pre, an output's HTML area
+    if (e.matches("mjx-container")) return e;
+    const out = e.closest(".output.text_html, .pst-scrollable-table-container, .table-wrapper");
+    return out || e;
+  }
+
+  function run() {
+    const art = document.querySelector("article.bd-article");
+    if (!art) return;
+    const phone = window.innerWidth <= PHONE;
+    art.querySelectorAll(".cell_output pre, .cell_output table").forEach((e) => {
+      if (e.closest(".hb-explorer .hb-numbers")) return;
+      if (phone) fitText(e);
+      else if (e.dataset.hbFit !== undefined) e.style.fontSize = "";
+    });
+    art.querySelectorAll("table").forEach((t) => {
+      if (t.closest(".cell_output")) return;
+      const cols = t.rows.length ? t.rows[0].cells.length : 0;
+      if (phone && (cols >= 4 || t.scrollWidth > column(t) + 1)) reflow(t);
+    });
+    art.querySelectorAll('mjx-container[display="true"], .cell_output pre, .cell_output table, table').forEach((e) => {
+      if (e.offsetParent === null) return;
+      const box = scroller(e);
+      cue(box, box.scrollWidth > box.clientWidth + 1);
+    });
+  }
+
+  let timer = null;
+  const later = (ms) => { clearTimeout(timer); timer = setTimeout(run, ms); };
+  function init() {
+    run();
+    const M = window.MathJax;
+    if (M && M.startup && M.startup.promise) M.startup.promise.then(() => later(50));
+    [800, 2500, 6000].forEach((ms) => setTimeout(run, ms));  // after the widgets have rendered
+    window.addEventListener("resize", () => later(150));
+  }
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", init);
+  else init();
+})();

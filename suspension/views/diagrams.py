@@ -89,16 +89,16 @@ def control_loop_diagram(ax: plt.Axes | None = None) -> plt.Axes:
     """The closed loop of Fig. 5: skyhook law → K = 1/KΦ → current control → converter → actuator → quarter car."""
     if ax is None:
         _, ax = plt.subplots(figsize=(8.5, 2.8))
-    blocks = [Block("law", "Force law (6)\n−b_s v_rel − C ż_s", 0, 1.5, width=2.6),
-              Block("k", "K = 1/KΦ", 3.4, 1.5, width=1.8),
-              Block("comm", "Commutation\nsin θ, cos θ", 6.4, 1.5, width=2.2),
+    blocks = [Block("law", "Force law (6)\n$-b_s v_{rel} - C\\dot z_s$", 0, 1.5, width=2.6),
+              Block("k", "$K = 1/K\\Phi$", 3.4, 1.5, width=1.8),
+              Block("comm", "Commutation\n$\\sin\\theta$, $\\cos\\theta$", 6.4, 1.5, width=2.2),
               Block("smc", "Hysteresis\ncurrent control", 9.6, 1.5, width=2.4),
               Block("conv", "Two IGBT\nH-bridges", 12.8, 1.5, width=2.2),
               Block("act", "Linear\nactuator", 12.8, -1.0, width=2.2, color="#dcefdc"),
               Block("car", "Quarter car\neqs (4)–(5)", 8.0, -1.0, width=2.4, color="#f6e6d8"),
-              Block("sens", "Sensors: ż_s, ż_u,\nLVDT z_s − z_u", 3.0, -1.0, width=2.8)]
-    arrows = [("law", "k", "F_Aref"), ("k", "comm", "i_ref"), ("comm", "smc", "i_A*, i_B*"),
-              ("smc", "conv", "gates"), ("conv", "act", "u_A, u_B"), ("act", "car", "F_A"),
+              Block("sens", "Sensors: $\\dot z_s$, $\\dot z_u$,\nLVDT $z_s - z_u$", 3.0, -1.0, width=2.8)]
+    arrows = [("law", "k", "$F_A^*$"), ("k", "comm", "$i^*$"), ("comm", "smc", "$i_A^*, i_B^*$"),
+              ("smc", "conv", "gates"), ("conv", "act", "$u_A, u_B$"), ("act", "car", "$F_A$"),
               ("car", "sens", ""), ("sens", "law", "speeds")]
     draw_blocks(ax, blocks, arrows)
     ax.set_title("Fig. 5 (redrawn): electromagnetic active suspension control loop", fontsize=10)

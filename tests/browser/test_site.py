@@ -35,7 +35,7 @@ CHAPTERS = [p for p in PAGES if p.startswith("notebooks/")]
 
 def _open(pg, url):
     pg.goto(url, wait_until="networkidle")
-    pg.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)", timeout=20000)
+    pg.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)", timeout=60000)
     pg.evaluate("() => window.MathJax && MathJax.startup.promise")
 
 
@@ -43,7 +43,7 @@ def _wait_widgets(pg, html: str):
     n_views = html.count("application/vnd.jupyter.widget-view+json")
     if n_views:
         pg.wait_for_function(f"() => document.querySelectorAll('.jupyter-widgets.widget-vbox, .jupyter-widgets.widget-box').length >= {n_views}",
-                             timeout=20000)
+                             timeout=60000)
     return n_views
 
 

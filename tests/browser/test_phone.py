@@ -1,0 +1,183 @@
+"""Every chapter read on a 390 px phone (and at 1400 px): no equation clipped, figure text large enough
+to read, outputs and tables that fit (or scroll with a visible cue, one per chapter at most), and no
+machinery shown to the reader (nbval markers, raw glue calls, NaN)."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from suspension.views import style
+
+from .conftest import SHOTS, SITE, Page
+from .test_site import CHAPTERS, PAGES, WIDTHS, _open, _wait_widgets
+
+#: the book's pages that carry chapter text: every page of the table of contents (errata included)
+READ = PAGES
+
+#: display and inline equations whose box ends beyond the column that holds them and that do not
+#: sit in a scroll box showing the scroll cue
+CLIPPED_MATH_JS = """() => {
+  const art = document.querySelector('article.bd-article');
+  const right = art.getBoundingClientRect().right + 1;
+  const out = [];
+  document.querySelectorAll('article mjx-container').forEach(m => {
+    if (m.offsetParent === null) return;
+    const scroller = m.closest('.hb-scrolls');
+    const r = m.getBoundingClientRect();
+    const display = m.getAttribute('display') === 'true';
+    const box = display ? m : m.parentElement;
+    const over = display ? (m.scrollWidth > m.clientWidth + 1 || r.right > right) : r.right > right;
+    if (over && !scroller) out.push((m.getAttribute('aria-label') || m.textContent).slice(0, 60) + ` (${Math.round(r.right)} > ${Math.round(right)})`);
+  });
+  return out;
+}"""
+
+#: every figure PNG of a cell output or a figure: its shown width over its natural width, and the
+#: size (CSS px) of the handbook's smallest font drawn at that scale
+FIGURE_SCALE_JS = """(minPt) => [...document.querySelectorAll('article .cell_output img, article figure img')]
+  .filter(i => i.offsetParent !== null && i.naturalWidth > 0 && !i.closest('.hb-diagram'))
+  .map(i => ({src: i.src.slice(-40), shown: i.getBoundingClientRect().width, natural: i.naturalWidth,
+              px: minPt / 72 * 100 * i.getBoundingClientRect().width / i.naturalWidth}))"""
+
+#: outputs and tables wider than their box; the ones in a scroll box that shows the cue
+OVERFLOW_JS = """() => {
+  const art = document.querySelector('article.bd-article');
+  const right = art.getBoundingClientRect().right + 1;
+  const wide = [], cued = [];
+  document.querySelectorAll('article .cell_output pre, article .cell_output table, article table').forEach(e => {
+    if (e.offsetParent === null || e.closest('.hb-explorer .hb-stack > div:not(:first-child)')) return;
+    const r = e.getBoundingClientRect();
+    const scroller = e.closest('.hb-scrolls');
+    if (scroller) { if (!cued.includes(scroller)) cued.push(scroller); return; }
+    if (r.right > right || e.scrollWidth > e.clientWidth + 1) wide.push(e.innerText.slice(0, 50));
+  });
+  return {wide, cued: cued.length};
+}"""
+
+MACHINERY_JS = """() => {
+  const vis = e => e.offsetParent !== null || e.closest('details');
+  const code = [...document.querySelectorAll('article .cell_input')].filter(vis).map(e => e.textContent).join('\\n');
+  const outputs = [...document.querySelectorAll('article .cell_output')].filter(vis).map(e => e.innerText).join('\\n');
+  const text = document.querySelector('article').innerText;
+  return {nbval: /NBVAL/.test(text) || /NBVAL/.test(code), glue: (code.match(/(^|[^\\w.])glue\\(/gm) || []).length,
+          nan: (outputs.match(/\\bNaN\\b/g) || []).length};
+}"""
+
+
+def _phone(chromium, site_url, path, width="phone"):
+    page = Page(chromium, *WIDTHS[width])
+    _open(page.page, f"{site_url}/{path}")
+    _wait_widgets(page.page, (SITE / path).read_text(encoding="utf-8"))
+    page.page.wait_for_timeout(600)  # handbook.js marks scroll boxes after MathJax
+    return page
+
+
+@pytest.mark.parametrize("width", list(WIDTHS))
+@pytest.mark.parametrize("path", READ)
+def test_no_equation_is_clipped(chromium, site_url, path, width):
+    page = _phone(chromium, site_url, path, width)
+    try:
+        clipped = page.page.evaluate(CLIPPED_MATH_JS)
+        assert clipped == [], f"{path} at {WIDTHS[width][0]} px: clipped equations {clipped}"
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        page.page.screenshot(path=str(SHOTS / f"phone-{path.replace('/', '_').removesuffix('.html')}-{WIDTHS[width][0]}.png"))
+    finally:
+        page.close()
+
+
+def test_equations_fit_a_320_px_phone(chromium, site_url):
+    """MathJax breaks long equations to the column from 320 px up (the narrowest phone)."""
+    page = Page(chromium, 320, 700)
+    try:
+        for path in CHAPTERS:
+            _open(page.page, f"{site_url}/{path}")
+            page.page.wait_for_timeout(300)
+            assert page.page.evaluate(CLIPPED_MATH_JS) == [], path
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("path", CHAPTERS)
+def test_figure_text_is_at_least_9_px_on_a_phone(chromium, site_url, path):
+    """The handbook's smallest figure text (style.min_text_points of a figure's width, the tick and
+    legend fonts of style.RC above it) measures at least style.MIN_TEXT_PX on a 390 px phone."""
+    page = _phone(chromium, site_url, path)
+    try:
+        min_pt = min(style.RC["xtick.labelsize"], style.RC["legend.fontsize"], style.min_text_points(style.MAX_WIDTH))
+        figs = page.page.evaluate(FIGURE_SCALE_JS, min_pt)
+        assert figs, f"{path}: no figure found"
+        small = [f for f in figs if f["px"] < style.MIN_TEXT_PX - 0.05]
+        assert small == [], f"{path}: figure text below {style.MIN_TEXT_PX} px: {small}"
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("path", READ)
+def test_outputs_and_tables_fit_the_phone(chromium, site_url, path):
+    page = _phone(chromium, site_url, path)
+    try:
+        res = page.page.evaluate(OVERFLOW_JS)
+        assert res["wide"] == [], f"{path}: outputs or tables run off a 390 px phone: {res['wide']}"
+        assert res["cued"] <= 1, f"{path}: {res['cued']} outputs scroll sideways (one at most)"
+        # the page itself never scrolls sideways
+        assert page.page.evaluate("() => document.documentElement.scrollWidth") <= WIDTHS["phone"][0] + 1
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("path", READ)
+def test_no_machinery_in_front_of_the_reader(chromium, site_url, path):
+    page = _phone(chromium, site_url, path, "wide")
+    try:
+        m = page.page.evaluate(MACHINERY_JS)
+        assert not m["nbval"], f"{path}: an nbval marker is shown"
+        assert m["glue"] == 0, f"{path}: {m['glue']} raw glue( calls in visible code"
+        assert m["nan"] == 0, f"{path}: NaN shown in {m['nan']} places of the outputs"
+    finally:
+        page.close()
+
+
+def test_scroll_boxes_show_a_cue(chromium, site_url):
+    """A box that scrolls sideways (an equation or output wider than the phone) shows the cue: the
+    handbook.js class hb-scrolls, drawn as a shadow at the edge that hides content."""
+    page = Page(chromium, *WIDTHS["phone"])
+    pg = page.page
+    try:
+        _open(pg, f"{site_url}/{CHAPTERS[0]}")
+        pg.evaluate("""() => { const p = document.createElement('pre'); p.id = 'hb-wide-test';
+            p.textContent = 'x'.repeat(400); document.querySelector('article .cell_output').appendChild(p);
+            window.dispatchEvent(new Event('resize')); }""")
+        pg.wait_for_timeout(500)
+        cls = pg.evaluate("() => { const p = document.getElementById('hb-wide-test'); return (p.closest('.hb-scrolls') || {}).className || ''; }")
+        assert "hb-scrolls" in cls
+        shadow = pg.evaluate("() => getComputedStyle(document.getElementById('hb-wide-test').closest('.hb-scrolls')).backgroundImage")
+        assert "gradient" in shadow
+    finally:
+        page.close()
+
+
+def test_next_link_and_one_search_box(chromium, site_url):
+    """At 390 px the "Next" link keeps its title on few lines; at 1400 px the page has one search box."""
+    page = Page(chromium, *WIDTHS["phone"])
+    pg = page.page
+    try:
+        _open(pg, f"{site_url}/{CHAPTERS[0]}")
+        nxt = pg.locator(".prev-next-area a.right-next")
+        assert nxt.count() == 1
+        title = nxt.locator(".prev-next-title")
+        lines = title.evaluate("e => Math.round(e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).lineHeight || 20))")
+        words = len(re.findall(r"\w+", title.inner_text()))
+        assert lines <= max(2, words // 3), f"the Next link's title wraps on {lines} lines for {words} words"
+    finally:
+        page.close()
+    page = Page(chromium, *WIDTHS["wide"])
+    pg = page.page
+    try:
+        _open(pg, f"{site_url}/{CHAPTERS[0]}")
+        boxes = pg.evaluate("""() => [...document.querySelectorAll('.search-button-field, form.bd-search, .search-button__button, input[type=search]')]
+            .filter(e => e.offsetParent !== null && getComputedStyle(e).visibility !== 'hidden').length""")
+        assert boxes == 1, f"{boxes} search boxes at 1400 px"
+    finally:
+        page.close()
