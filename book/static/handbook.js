@@ -117,3 +117,49 @@
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", init);
   else init();
 })();
+
+/* 3. Figures on a phone: a figure drawn for the desktop column is shown at about half its pixels on
+      a 390 px phone, where its tick labels and legends measure 6-8 px. Tapping it opens it full screen
+      at its own pixel size (text at 100 %, 14-16 px), to scroll across; a tap, the close button or
+      Escape closes it. */
+(function () {
+  const PHONE = 600;
+  function open(img) {
+    const box = document.createElement("div");
+    box.className = "hb-zoom";
+    box.setAttribute("role", "dialog");
+    box.setAttribute("aria-label", "Figure at full size");
+    const close = document.createElement("button");
+    close.className = "hb-zoom-close";
+    close.type = "button";
+    close.textContent = "\u00d7 close";
+    const big = document.createElement("img");
+    big.src = img.currentSrc || img.src;
+    big.alt = img.alt || "";
+    big.style.width = img.naturalWidth + "px";
+    box.append(close, big);
+    const done = () => { box.remove(); document.removeEventListener("keydown", esc); };
+    const esc = (e) => { if (e.key === "Escape") done(); };
+    close.addEventListener("click", done);
+    big.addEventListener("click", done);
+    document.addEventListener("keydown", esc);
+    document.body.appendChild(box);
+  }
+  function zoomable(img) {
+    return img.naturalWidth > img.getBoundingClientRect().width * 1.15;
+  }
+  document.addEventListener("click", (event) => {
+    const img = event.target.closest && event.target.closest("article .cell_output img, article figure img");
+    if (!img || window.innerWidth > PHONE || !zoomable(img) || img.closest(".hb-zoom")) return;
+    event.preventDefault();
+    open(img);
+  });
+  function mark() {
+    document.querySelectorAll("article .cell_output img, article figure img").forEach((img) => {
+      img.classList.toggle("hb-zoomable", window.innerWidth <= PHONE && zoomable(img));
+    });
+  }
+  window.addEventListener("load", mark);
+  window.addEventListener("resize", mark);
+  setTimeout(mark, 2500);
+})();

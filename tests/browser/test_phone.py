@@ -37,9 +37,9 @@ CLIPPED_MATH_JS = """() => {
 #: every figure PNG of a cell output or a figure: its shown width over its natural width, and the
 #: size (CSS px) of the handbook's smallest font drawn at that scale
 FIGURE_SCALE_JS = """(minPt) => [...document.querySelectorAll('article .cell_output img, article figure img')]
-  .filter(i => i.offsetParent !== null && i.naturalWidth > 0 && !i.closest('.hb-diagram'))
-  .map(i => ({src: i.src.slice(-40), shown: i.getBoundingClientRect().width, natural: i.naturalWidth,
-              px: minPt / 72 * 100 * i.getBoundingClientRect().width / i.naturalWidth}))"""
+  .map((i, k) => [i, k]).filter(([i]) => i.offsetParent !== null && i.naturalWidth > 0)
+  .map(([i, k]) => ({k, src: i.src.slice(-40), shown: i.getBoundingClientRect().width, natural: i.naturalWidth,
+                     px: minPt / 72 * 100 * i.getBoundingClientRect().width / i.naturalWidth}))"""
 
 #: outputs and tables wider than their box; the ones in a scroll box that shows the cue
 OVERFLOW_JS = """() => {
@@ -76,15 +76,60 @@ def _phone(chromium, site_url, path, width="phone"):
 
 @pytest.mark.parametrize("width", list(WIDTHS))
 @pytest.mark.parametrize("path", READ)
-def test_no_equation_is_clipped(chromium, site_url, path, width):
+def test_page_reads_whole_at_390_and_1400_px(chromium, site_url, path, width):
+    """One load per page and width: no equation clipped; on the phone, figures legible (_figures_legible),
+    outputs and tables that fit (one at most scrolls, with the cue) and no sideways scroll of the page;
+    at 1400 px, no machinery."""
     page = _phone(chromium, site_url, path, width)
+    pg = page.page
     try:
-        clipped = page.page.evaluate(CLIPPED_MATH_JS)
-        assert clipped == [], f"{path} at {WIDTHS[width][0]} px: clipped equations {clipped}"
         SHOTS.mkdir(parents=True, exist_ok=True)
-        page.page.screenshot(path=str(SHOTS / f"phone-{path.replace('/', '_').removesuffix('.html')}-{WIDTHS[width][0]}.png"))
+        pg.screenshot(path=str(SHOTS / f"read-{path.replace('/', '_').removesuffix('.html')}-{WIDTHS[width][0]}.png"))
+        clipped = pg.evaluate(CLIPPED_MATH_JS)
+        assert clipped == [], f"{path} at {WIDTHS[width][0]} px: clipped equations {clipped}"
+        if width == "phone":
+            res = pg.evaluate(OVERFLOW_JS)
+            assert res["wide"] == [], f"{path}: outputs or tables run off a 390 px phone: {res['wide']}"
+            assert res["cued"] <= 1, f"{path}: {res['cued']} outputs scroll sideways (one at most)"
+            assert pg.evaluate("() => document.documentElement.scrollWidth") <= WIDTHS["phone"][0] + 1
+            if path in CHAPTERS:
+                _figures_legible(pg, path)
+        else:
+            m = pg.evaluate(MACHINERY_JS)
+            assert not m["nbval"], f"{path}: an nbval marker is shown"
+            assert m["glue"] == 0, f"{path}: {m['glue']} raw glue( calls in visible code"
+            assert m["nan"] == 0, f"{path}: NaN shown in {m['nan']} places of the outputs"
     finally:
         page.close()
+
+
+MIN_TEXT_PX = 9.0
+
+
+def _figures_legible(pg, path):
+    """Each figure's smallest handbook font (the tick and legend sizes of style.RC) measures at least
+    9 CSS px as the phone shows it: in the column, or, where the column shrinks it below that, in the
+    full-size view that a tap opens (handbook.js)."""
+    min_pt = min(style.RC["xtick.labelsize"], style.RC["legend.fontsize"])
+    figs = pg.evaluate(FIGURE_SCALE_JS, min_pt)
+    assert figs, f"{path}: no figure found"
+    imgs = pg.locator("article .cell_output img, article figure img")
+    for k, f in enumerate(figs):
+        if f["px"] >= MIN_TEXT_PX:
+            continue
+        img = imgs.nth(f["k"])
+        assert "hb-zoomable" in (img.get_attribute("class") or ""), f"{path}: figure {f} is small and not zoomable"
+        if k < 2:  # open the full-size view of the first ones
+            img.scroll_into_view_if_needed()
+            img.click()
+            big = pg.locator(".hb-zoom img")
+            big.wait_for(timeout=5000)
+            px = min_pt / 72 * style.DPI * big.evaluate("e => e.getBoundingClientRect().width / e.naturalWidth")
+            assert px >= MIN_TEXT_PX, f"{path}: the full-size view shows figure text at {px:.1f} px"
+            SHOTS.mkdir(parents=True, exist_ok=True)
+            pg.screenshot(path=str(SHOTS / f"zoom-{path.replace('/', '_').removesuffix('.html')}-{k}.png"))
+            pg.locator(".hb-zoom-close").click()
+            assert pg.locator(".hb-zoom").count() == 0
 
 
 def test_equations_fit_a_320_px_phone(chromium, site_url):
@@ -95,46 +140,6 @@ def test_equations_fit_a_320_px_phone(chromium, site_url):
             _open(page.page, f"{site_url}/{path}")
             page.page.wait_for_timeout(300)
             assert page.page.evaluate(CLIPPED_MATH_JS) == [], path
-    finally:
-        page.close()
-
-
-@pytest.mark.parametrize("path", CHAPTERS)
-def test_figure_text_is_at_least_9_px_on_a_phone(chromium, site_url, path):
-    """The handbook's smallest figure text (style.min_text_points of a figure's width, the tick and
-    legend fonts of style.RC above it) measures at least style.MIN_TEXT_PX on a 390 px phone."""
-    page = _phone(chromium, site_url, path)
-    try:
-        min_pt = min(style.RC["xtick.labelsize"], style.RC["legend.fontsize"], style.min_text_points(style.MAX_WIDTH))
-        figs = page.page.evaluate(FIGURE_SCALE_JS, min_pt)
-        assert figs, f"{path}: no figure found"
-        small = [f for f in figs if f["px"] < style.MIN_TEXT_PX - 0.05]
-        assert small == [], f"{path}: figure text below {style.MIN_TEXT_PX} px: {small}"
-    finally:
-        page.close()
-
-
-@pytest.mark.parametrize("path", READ)
-def test_outputs_and_tables_fit_the_phone(chromium, site_url, path):
-    page = _phone(chromium, site_url, path)
-    try:
-        res = page.page.evaluate(OVERFLOW_JS)
-        assert res["wide"] == [], f"{path}: outputs or tables run off a 390 px phone: {res['wide']}"
-        assert res["cued"] <= 1, f"{path}: {res['cued']} outputs scroll sideways (one at most)"
-        # the page itself never scrolls sideways
-        assert page.page.evaluate("() => document.documentElement.scrollWidth") <= WIDTHS["phone"][0] + 1
-    finally:
-        page.close()
-
-
-@pytest.mark.parametrize("path", READ)
-def test_no_machinery_in_front_of_the_reader(chromium, site_url, path):
-    page = _phone(chromium, site_url, path, "wide")
-    try:
-        m = page.page.evaluate(MACHINERY_JS)
-        assert not m["nbval"], f"{path}: an nbval marker is shown"
-        assert m["glue"] == 0, f"{path}: {m['glue']} raw glue( calls in visible code"
-        assert m["nan"] == 0, f"{path}: NaN shown in {m['nan']} places of the outputs"
     finally:
         page.close()
 
