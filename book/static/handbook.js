@@ -159,7 +159,9 @@
       img.classList.toggle("hb-zoomable", window.innerWidth <= PHONE && zoomable(img));
     });
   }
+  // the explorers' images arrive with the widgets, and change with their sliders
   window.addEventListener("load", mark);
   window.addEventListener("resize", mark);
-  setTimeout(mark, 2500);
+  [800, 2500, 6000].forEach((ms) => setTimeout(mark, ms));
+  ["input", "keyup", "pointerup"].forEach((kind) => document.addEventListener(kind, () => setTimeout(mark, 100)));
 })();
