@@ -11,11 +11,15 @@ HTML    := _build/html/index.html
 # the inline backend whatever MPLBACKEND the caller exported, so that every figure is in the book
 JB      := MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter-book build . -W -n --keep-going
 
-.PHONY: help setup book pdf test test-package test-notebooks record test-book test-browser lab app app-notebooks reproduce bench clean
+.PHONY: help setup book pdf test test-fast test-package test-notebooks record test-book test-browser lint typecheck \
+        lab app app-notebooks reproduce bench clean
 
 help:
 	@echo "make book       build the handbook (sets up .venv and assets first) and print where to open it"
 	@echo "make test       run every test: package, notebooks (nbval), book build with warnings as errors, browser"
+	@echo "make test-fast  the package tests that are not marked slow (no book, browser, install or stall tests)"
+	@echo "make lint       ruff over the package, the tests, the tools, the benchmarks and the book's extensions"
+	@echo "make typecheck  mypy over the physics subpackages (configuration in pyproject.toml)"
 	@echo "make lab        JupyterLab on http://127.0.0.1:8888 (headless, works as root; open the printed URL)"
 	@echo "make app        the classroom app: every chapter's live views with Voilà on http://127.0.0.1:8866"
 	@echo "make pdf        the whole book as one PDF, _build/html/handbook.pdf (Chromium prints the built pages)"
@@ -57,6 +61,18 @@ book: setup
 
 test-package: setup
 	$(PY) -m pytest tests -q --ignore=tests/browser
+
+# the package tests without those marked slow (tests/conftest.py marks them by path): minutes, not tens
+test-fast: setup
+	$(PY) -m pytest tests -q -m "not slow"
+
+# configuration in pyproject.toml ([tool.ruff], [tool.mypy])
+LINTED := suspension tests tools bench book/_ext
+lint: setup
+	$(BIN)/ruff check $(LINTED)
+
+typecheck: setup
+	$(BIN)/mypy
 
 # nbval executes every chapter: each cell must run without error, and each cell
 # tagged `nbval-check-output` (cell metadata, so readers never see it) must print what is stored in the notebook (after tests/nbval_sanitize.cfg).

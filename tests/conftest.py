@@ -1,3 +1,43 @@
+"""Test-session setup: figures off screen, and the ``slow`` marker set by path.
+
+``slow`` marks what needs a built book, a browser, a fresh virtual environment or minutes of repeated
+executions: every test under the folders and files matched by :data:`SLOW`, so that new files there are
+covered without a decorator. ``make test-fast`` runs ``pytest -m "not slow"``; ``make test`` runs all.
+"""
+
+from __future__ import annotations
+
+from fnmatch import fnmatch
+from pathlib import Path
+
 import matplotlib
+import pytest
 
 matplotlib.use("Agg")
+
+TESTS = Path(__file__).resolve().parent
+
+# paths relative to tests/ (fnmatch patterns; "*" matches "/" too)
+SLOW = (
+    "browser/*",          # the built site in Chromium: pages, widgets, PDF, Voilà
+    "book/*",             # book builds and what they weigh
+    "*page_weight*",
+    "*book_build*",
+    "*test_install.py",   # fresh virtual environments with pip install
+    "*test_nbval_stall*",  # repeated notebook executions at the socket level
+)
+
+
+def is_slow(path: Path) -> bool:
+    """Whether the test file at ``path`` belongs to the slow set (see :data:`SLOW`)."""
+    try:
+        rel = path.resolve().relative_to(TESTS).as_posix()
+    except ValueError:
+        return False
+    return any(fnmatch(rel, pattern) for pattern in SLOW)
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if is_slow(Path(item.path)):
+            item.add_marker(pytest.mark.slow)

@@ -31,8 +31,8 @@ import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from nbval_record import describe  # noqa: E402
 from nbval_exec import BOOK_ENV, NBVAL_ENV, NOTEBOOKS, ROOT, coalesce, execute, first_code_line, is_compared, plain  # noqa: E402
+from nbval_record import describe  # noqa: E402
 
 MODEL_REF = "IPY_MODEL_"
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"

@@ -30,8 +30,18 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from nbval_exec import (NBVAL_ENV, NOTEBOOKS, ROOT, coalesce, dumps, execute, first_code_line,  # noqa: E402
-                        is_compared, output_text, plain)
+from nbval_exec import (  # noqa: E402
+    NBVAL_ENV,
+    NOTEBOOKS,
+    ROOT,
+    coalesce,
+    dumps,
+    execute,
+    first_code_line,
+    is_compared,
+    output_text,
+    plain,
+)
 
 NUMBER = re.compile(r"[-+]?(?:\d+(?:[.,]\d+)*(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?%?")
 TEXT_TYPES = {"text/plain"}

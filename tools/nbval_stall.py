@@ -22,10 +22,10 @@ from __future__ import annotations
 import argparse
 import datetime as dt
 import json
-import tempfile
 import re
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 

@@ -35,6 +35,7 @@ import time
 
 import numpy as np
 
+from .._extras import require
 from .._validate import choice, positive
 from . import thermal_materials as mat
 from .design_topology import TOPOLOGIES, Magnetics, axial_magnetics, ring_magnetics
@@ -312,6 +313,7 @@ def optimise(topology: str, cooling: str, pop_size: int = 40, generations: int =
     The design vector is real-coded (the pole count is rounded inside :func:`evaluate`); constraints are
     those of :data:`CONSTRAINT_NAMES`. Returns the feasible non-dominated designs, lightest first.
     """
+    require("pymoo", extra="design")
     from pymoo.algorithms.moo.nsga2 import NSGA2
     from pymoo.core.problem import ElementwiseProblem
     from pymoo.optimize import minimize
@@ -418,7 +420,7 @@ def verify(designs, scheduler: str | None = None, workers: int = 2) -> list[Desi
     """FEA-verify designs in parallel: a local process pool, or a Dask cluster at ``scheduler`` ("tcp://host:port")."""
     designs = list(designs)
     if scheduler is not None:
-        from distributed import Client
+        Client = require("distributed", extra="design").Client
 
         with Client(scheduler) as client:
             futures = client.map(verify_one, designs, pure=False)

@@ -22,6 +22,7 @@ import math
 
 import numpy as np
 
+from .._extras import require
 from .._validate import finite, non_negative, positive
 from .actuator_fea import COARSE_H, CONVERGED_H, radial_design, table_v_model
 from .fem import PolePitchModel, Solution, demagnetization, solve
@@ -246,7 +247,7 @@ def iron_free_stack_check(h: float = 0.003, points: int = 300, seed: int = 1) ->
     """The actuator ``solve`` without iron (μ_r = 1 magnets, coils energised) against magpylib's analytical
     field of an 80-magnet stack: the largest field error at random points 2 mm or more outside the magnets
     (fraction of the largest field) and the coil force from the FEA and from magpylib's field (N)."""
-    import magpylib as magpy
+    magpy = require("magpylib", extra="design")
 
     g = replace(grade("N35"), recoil_permeability=1.0)
     m = PolePitchModel("axial", d1=0.060, d2=0.086, d3=0.098, hp=0.0137, hm=0.0311, clearance=0.0013, magnet=g,

@@ -6,7 +6,9 @@ a numpy 2 scalar (its repr is ``np.float64(...)``). :func:`glue_number` glues a 
 
 from __future__ import annotations
 
-from myst_nb import glue
+from .._extras import require
+
+glue = require("myst_nb", extra="book").glue
 
 
 def glue_number(key: str, value: float) -> None:
