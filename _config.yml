@@ -52,7 +52,28 @@ sphinx:
   extra_extensions:
     - sphinx_exercise
     - sphinx_togglebutton
+    # the API reference (book/api.md): parsed from the source (no import), NumPy docstrings by napoleon
+    - autoapi.extension
+    - sphinx.ext.napoleon
   config:
+    autoapi_dirs: [suspension]
+    autoapi_root: book/api
+    autoapi_add_toctree_entry: false
+    autoapi_keep_files: false
+    autoapi_options: [members, undoc-members, show-inheritance, show-module-summary]
+    autoapi_python_class_content: both
+    autoapi_member_order: groupwise
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    # dataclass fields listed under "Attributes" are documented once, as fields of the class
+    napoleon_use_ivar: true
+    # "{'a', 'b'}" choices, "optional" and "default" in a type are literals, not references
+    napoleon_preprocess_types: true
+    # Types from other libraries and the standard library cannot link without intersphinx (no network
+    # at build time), nor can the words of the NumPy docstring standard
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|np|scipy|pandas|pd|matplotlib|mpl|plt|ipywidgets|widgets|IPython|traitlets|skfem|control|ct|slycot|pymoo|dask|distributed|magpylib|numba|PIL|pathlib|collections|typing|types|concurrent|dataclasses|io|os|enum)(\\..*)?"]
+      - ["py:class", "(ndarray|array_like|array-like|array|scalar|sequence|iterable|callable|mapping|Axes|Figure|DataFrame|Series|Path|Widget)"]
     # author–year in the text ("Martins et al. [2006]") and in the list (book/_ext/bibstyle.py)
     bibtex_reference_style: author_year
     bibtex_default_style: authoryear
@@ -83,4 +104,6 @@ sphinx:
     # pydata-sphinx-theme reads the colour mode from here; left empty it logs "Got invalid theme mode"
     html_context:
       default_mode: light
-    suppress_warnings: ["mystnb.unknown_mime_type"]
+    # etoc.toctree: autoapi's package pages list their modules with a toctree, under book/api.md's own;
+    # autoapi.python_import_resolution: constants bound by tuple unpacking, which the parser does not follow
+    suppress_warnings: ["mystnb.unknown_mime_type", "etoc.toctree", "autoapi.python_import_resolution"]

@@ -15,3 +15,6 @@ parts:
     chapters:
       - file: book/errata
       - file: book/references
+  - caption: Reference
+    chapters:
+      - file: book/api

@@ -39,7 +39,8 @@ def repository(config: Path = ROOT / "_config.yml") -> tuple[str, str]:
 
 
 def cell_source(url: str, branch: str) -> str:
-    spec = f"suspension @ git+{url}.git@{branch}"
+    # the chapters need the views, control, design and myst-nb (glued numbers): the "book" extra
+    spec = f"suspension[book] @ git+{url}.git@{branch}"
     return (f"{MARKER}\n"
             "import sys\n"
             "if \"google.colab\" in sys.modules:\n"
