@@ -67,7 +67,7 @@ test-fast: setup
 	$(PY) -m pytest tests -q -m "not slow"
 
 # configuration in pyproject.toml ([tool.ruff], [tool.mypy])
-LINTED := suspension tests tools bench book/_ext
+LINTED := suspension tests tools bench book/_ext book/api_ext
 lint: setup
 	$(BIN)/ruff check $(LINTED)
 

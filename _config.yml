@@ -49,6 +49,8 @@ sphinx:
     dedupe_scripts: book/_ext
     bibstyle: book/_ext
     handbook_site: book/_ext
+    # short names in docstrings and chapters ("QuarterCar") link to the one API object they name
+    api_refs: book/api_ext
   extra_extensions:
     - sphinx_exercise
     - sphinx_togglebutton
