@@ -53,3 +53,11 @@ def test_the_tool_exits_1_when_a_reference_is_unresolved_and_0_when_none_is(tmp_
     assert "book/intro.md:7: py:class Road" in capsys.readouterr().out
     log.write_text("build succeeded.\n")
     assert check_refs.main([str(log), "--root", str(root)]) == 0
+
+
+def test_a_docstring_bar_pair_read_as_a_substitution_points_at_its_line(tmp_path):
+    root = _book(tmp_path)
+    (root / "suspension" / "vehicle" / "road.py").write_text('"""Road."""\n\n\ndef g():\n    """The |x| of it."""\n')
+    log = (f'{root}/book/api/suspension/vehicle/road/index.rst:9:<autosummary>:1: ERROR: Undefined substitution '
+           'referenced: "x".')
+    assert check_refs.parse(log, root) == [check_refs.Unresolved("suspension/vehicle/road.py", 5, "substitution", "x")]

@@ -38,6 +38,10 @@ MYST_REF = re.compile(r"^(?P<path>.*?):(?P<line>\d+)?:? WARNING: '?(?P<role>\w+)
 STD_REF = re.compile(r"^(?P<path>.*?):(?P<line>\d+)?:? WARNING: (?P<role>undefined label|unknown document): "
                      r"'?(?P<target>[^'\[]+?)'?(?: \[ref\.\w+\])?$")
 
+# reST reads "|x|" in a docstring as a substitution: "ERROR: Undefined substitution referenced: "x"."
+SUBST = re.compile(r'^(?P<path>.*?):(?P<line>\d+)?(?::<\w+>:\d+)?:? ERROR: Undefined (?P<role>substitution) '
+                   r'referenced: "(?P<target>.+)"\.?$')
+
 
 @dataclass(frozen=True)
 class Unresolved:
@@ -49,11 +53,12 @@ class Unresolved:
     target: str
 
 
-def source_of(path: str, line: int, target: str, root: Path = ROOT) -> tuple[str, int]:
+def source_of(path: str, line: int, target: str, root: Path = ROOT, substitution: bool = False) -> tuple[str, int]:
     """The file (relative to ``root``) and line to fix for a warning at ``path``:``line`` about ``target``.
 
     A generated API page ``book/api/suspension/a/b/index.rst`` maps to ``suspension/a/b.py`` (or
-    ``suspension/a/b/__init__.py``), at the first line that names the target's last component.
+    ``suspension/a/b/__init__.py``), at the first line that names the target's last component (for a
+    ``substitution``, the first line with ``|target|``, which reST reads as one: write it as a literal).
     """
     p = Path(path)
     try:
@@ -69,8 +74,9 @@ def source_of(path: str, line: int, target: str, root: Path = ROOT) -> tuple[str
     if module is None:
         return rel, line
     name = target.split(".")[-1].strip("`~ ")
+    pattern = re.escape(f"|{target}|") if substitution else rf"(?<![\w.]){re.escape(name)}(?!\w)"
     for i, text in enumerate((root / module).read_text(encoding="utf-8").splitlines(), start=1):
-        if re.search(rf"(?<![\w.]){re.escape(name)}(?!\w)", text):
+        if re.search(pattern, text):
             return module.as_posix(), i
     return module.as_posix(), 0
 
@@ -80,12 +86,12 @@ def parse(log: str, root: Path = ROOT) -> list[Unresolved]:
     found = set()
     for raw in log.splitlines():
         text = ANSI.sub("", raw).strip()
-        m = PY_REF.match(text) or MYST_REF.match(text) or STD_REF.match(text)
+        m = PY_REF.match(text) or MYST_REF.match(text) or STD_REF.match(text) or SUBST.match(text)
         if not m:
             continue
         line = int(m.group("line") or 0)
         target = m.group("target").strip()
-        file, src_line = source_of(m.group("path"), line, target, root)
+        file, src_line = source_of(m.group("path"), line, target, root, m.group("role") == "substitution")
         found.add(Unresolved(file, src_line, m.group("role"), target))
     return sorted(found, key=lambda u: (u.file, u.line, u.role, u.target))
 
