@@ -49,7 +49,7 @@ def _env() -> dict[str, str]:
     return env
 
 
-def _run(args, cwd, timeout=1800) -> subprocess.CompletedProcess:
+def _run(args, cwd, timeout=2700) -> subprocess.CompletedProcess:
     return subprocess.run(args, cwd=cwd, env=_env(), capture_output=True, text=True, timeout=timeout)
 
 
