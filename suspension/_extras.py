@@ -15,13 +15,14 @@ and tqdm. The rest comes with an extra (``pip install "suspension[control]"``):
  all         every extra above
 ===========  =====================================================================================
 
-A module that needs an extra calls :func:`require` at its top (or a function that alone needs it, in that
-function), so that a missing extra is reported as such before any work.
+A module that needs an extra calls :func:`ensure` at its top (it imports nothing), or :func:`require` where it
+uses the module (in the function that alone needs it), so that a missing extra is reported before any work.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.util
 from types import ModuleType
 
 # distribution name on PyPI of each importable name that differs from it (for the message)
@@ -55,6 +56,21 @@ def require(*modules: str, extra: str) -> ModuleType:
     if not extra:
         raise ValueError("extra must name the package extra that installs the modules")
     return [_import(name, extra) for name in modules][-1]
+
+
+def ensure(*modules: str, extra: str) -> None:
+    """Raise ``ImportError`` naming ``extra`` unless every one of ``modules`` is installed; import none.
+
+    For a module's top, where importing the optional package itself would cost time or load more than
+    the module uses (python-control imports matplotlib). Parameters as for :func:`require`.
+    """
+    if not modules:
+        raise ValueError("modules must name at least one module to look for")
+    if not extra:
+        raise ValueError("extra must name the package extra that installs the modules")
+    for name in modules:
+        if importlib.util.find_spec(name) is None:
+            _import(name, extra)
 
 
 def _import(name: str, extra: str) -> ModuleType:

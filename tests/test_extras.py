@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from suspension._extras import require
+from suspension._extras import ensure, require
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "suspension"
@@ -101,3 +101,11 @@ def test_a_missing_module_raises_an_import_error_naming_the_extra():
 def test_require_rejects_an_empty_request(modules, extra, parameter):
     with pytest.raises(ValueError, match=parameter):
         require(*modules, extra=extra)
+
+
+def test_ensure_names_the_extra_of_a_missing_module_without_importing_the_present_ones():
+    with pytest.raises(ImportError, match=r'pip install "suspension\[control\]"'):
+        ensure("math", MISSING, extra="control")
+    sys.modules.pop("this", None)
+    ensure("this", extra="dev")  # the Zen of Python prints when imported: found, not imported
+    assert "this" not in sys.modules

@@ -29,12 +29,12 @@ from functools import lru_cache
 
 import numpy as np
 
-from .._extras import require
+from .._extras import ensure
 from .._validate import finite, positive
 from .control_laws import Controller
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 
-require("control", "slycot", extra="control")
+ensure("control", "slycot", extra="control")
 
 ROAD_WEIGHT = 0.07
 SD_NOISE = 0.01

@@ -27,12 +27,12 @@ from functools import lru_cache
 import numpy as np
 from scipy.linalg import solve_continuous_lyapunov
 
-from .._extras import require
+from .._extras import ensure
 from .._validate import non_negative, positive
 from .control_laws import Controller, static_law
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 
-require("control", extra="control")
+ensure("control", extra="control")
 
 DESIGN_STATES = ("z_s - z_u", "z_u - z_r", "v_s", "v_u")
 
