@@ -9,7 +9,7 @@ import pytest
 
 from suspension.machine import design as dz
 from suspension.machine import design_topology as dt
-from suspension.machine.fem import PolePitchModel, SteelCurve
+from suspension.machine.fea import PolePitchModel, SteelCurve
 from suspension.machine.magnets import MU0
 
 IDEAL = SteelCurve(saturation=50.0, initial_permeability=1e5)   # near-infinitely permeable, linear steel
@@ -63,7 +63,7 @@ def test_halbach_axial_segments_strengthen_the_outer_field():
 @pytest.mark.parametrize("rod,r1,rs,tau", [(0.0274, 0.0334, 0.0444, 0.0471), (0.02, 0.03, 0.045, 0.06)])
 def test_ring_model_against_fea(rod, r1, rs, tau):
     """Radial rings with ideal iron: analytical force (commutated, position-averaged) and flux against the FEA."""
-    from suspension.machine.actuator_fea import force_vs_position
+    from suspension.machine.fea import force_vs_position
 
     m = PolePitchModel("radial", d1=2 * r1, d2=2 * rs, d3=2 * rs + 0.02, pitch=tau, rod_diameter=2 * rod, magnet="N35",
                        armature_steel=IDEAL, pole_steel=IDEAL)
@@ -72,7 +72,7 @@ def test_ring_model_against_fea(rod, r1, rs, tau):
     a = dt.ring_magnetics("radial", rod, r1, r1 + 0.001, rs, rs, tau, 1.0, 1.195)
     # the FEA's magnets have μ_r = 1.05, the analytical ones 1: a few per cent apart
     assert a.force_per_ampere_turn == pytest.approx(f, rel=0.05)
-    from suspension.machine.fem import solve
+    from suspension.machine.fea import solve
 
     s = solve(m, 0.003)
     assert a.pole_flux == pytest.approx(s.flux_per_pole(rs - 1e-5), rel=0.05)
@@ -80,8 +80,8 @@ def test_ring_model_against_fea(rod, r1, rs, tau):
 
 @pytest.mark.parametrize("ri,r1,rs,tau,alpha", [(0.0274, 0.0334, 0.0444, 0.0471, 0.5), (0.01, 0.03, 0.042, 0.05, 0.6)])
 def test_halbach_fea_against_the_bessel_solution(ri, r1, rs, tau, alpha):
-    """The quasi-Halbach FEA (design_fea) and the analytical field agree with near-ideal iron (μ_r 1.05 vs 1)."""
-    from suspension.machine.design_fea import HalbachPitch, commutated_force
+    """The quasi-Halbach FEA (machine.fea.halbach) and the analytical field agree with near-ideal iron (μ_r 1.05 vs 1)."""
+    from suspension.machine.fea import HalbachPitch, commutated_force
 
     m = HalbachPitch(ri, r1, rs, rs + 0.01, tau, alpha, magnet="N35", armature_steel=IDEAL)
     f = commutated_force(m, 1000.0, positions=4, h=0.003) / 1000.0
@@ -93,7 +93,7 @@ def test_halbach_fea_segments_matter():
     """Reversing the axial segments in the FEA (by mirroring the pitch) must weaken the force a lot."""
     from dataclasses import replace
 
-    from suspension.machine.design_fea import HalbachPitch, commutated_force
+    from suspension.machine.fea import HalbachPitch, commutated_force
 
     m = HalbachPitch(0.0274, 0.0334, 0.0444, 0.0544, 0.0471, 0.5, magnet="N35", armature_steel=IDEAL)
     strong = commutated_force(m, 1000.0, positions=2, h=0.004)
@@ -103,7 +103,7 @@ def test_halbach_fea_segments_matter():
 
 def test_axial_circuit_within_its_stated_accuracy():
     """The magnetic circuit neglects leakage: within 12 % of the nonlinear FEA on the prototype's pitch."""
-    from suspension.machine.actuator_fea import force_vs_position
+    from suspension.machine.fea import force_vs_position
     from suspension.machine.sizing import prototype
 
     p = prototype()

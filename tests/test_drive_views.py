@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from suspension.drive.converter import HysteresisBridge, TwoPhaseActuator, simulate_drive
-from suspension.rig.workbench import drum_comparison, rig_summary
+from suspension.report.rig import rig_summary
+from suspension.rig.workbench import drum_comparison
 from suspension.views.controls import find_sliders
 from suspension.views.diagrams import converter_schematic
 from suspension.views.drive_widgets import drive_explorer, render_drive

@@ -52,9 +52,9 @@ def test_force_and_force_constant():
 
 def test_fitted_gap_flux_density_against_the_fea():
     """B_g = 0.50 T was fitted to Table V's 148 N; the FEA of the same design gives k_w B̂_1 independently."""
-    from suspension.machine.actuator_fea import table_v_model
-    from suspension.machine.fea_studies import coil_averaged_field, harmonic_force
-    from suspension.machine.fem import solve
+    from suspension.machine.fea import table_v_model
+    from suspension.machine.fea.studies import coil_averaged_field, harmonic_force
+    from suspension.machine.fea import solve
 
     s = solve(table_v_model("axial"), 0.003)
     assert WINDING_FACTOR == pytest.approx(2 * math.sqrt(2) / math.pi)

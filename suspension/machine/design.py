@@ -15,7 +15,7 @@ length) with three coolings (natural convection, forced air, a water jacket) and
 * **optimiser** — pymoo's NSGA-II (blank2020) for the Pareto front of total mass against copper loss,
   with a fixed seed (deterministic); the minimum-mass design is the front's lightest feasible member;
 * **verification** — the lightest front designs per cooling are re-solved by the nonlinear axisymmetric FEA
-  (:func:`~suspension.machine.fem.solve` for the axial and radial movers, :mod:`.design_fea` for the
+  (:func:`~suspension.machine.fea.solve` for the axial and radial movers, :mod:`.fea.halbach` for the
   quasi-Halbach one) at their hot-magnet temperature, the force averaged over commutated positions; a design
   more than 5 % off is corrected (its ampere-turns scaled and its temperatures recomputed) and re-verified,
   and its demagnetisation margin is computed at twice its current. The table's design per cooling is the
@@ -354,9 +354,9 @@ def optimise(topology: str, cooling: str, pop_size: int = 40, generations: int =
 # ------------------------------------------------------------------ FEA verification
 
 def _fea_model(d: Design, ampere_turns: float):
-    """The FEA model of one pitch of a design: :class:`~suspension.machine.fem.PolePitchModel` (axial, radial) or
-    :class:`~suspension.machine.design_fea.HalbachPitch` (quasi-Halbach), magnets at the design's temperature."""
-    from .fem import PolePitchModel
+    """The FEA model of one pitch of a design: :class:`~suspension.machine.fea.PolePitchModel` (axial, radial) or
+    :class:`~suspension.machine.fea.HalbachPitch` (quasi-Halbach), magnets at the design's temperature."""
+    from .fea import PolePitchModel
 
     t_mag = min(d.magnet_temperature, getattr(grade(d.magnet), "valid_max", 200.0))
     if d.topology == "axial":
@@ -367,7 +367,7 @@ def _fea_model(d: Design, ampere_turns: float):
         return PolePitchModel("radial", d1=2 * d.mover_radius, d2=2 * d.bore_radius, d3=2 * d.armature_radius,
                               pitch=d.pitch, rod_diameter=2 * d.rod_radius, clearance=CLEARANCE, magnet=d.magnet,
                               magnet_temperature=t_mag, ampere_turns_a=ampere_turns)
-    from .design_fea import HalbachPitch
+    from .fea import HalbachPitch
 
     return HalbachPitch(rod_radius=d.rod_radius, mover_radius=d.mover_radius, bore_radius=d.bore_radius,
                         armature_radius=d.armature_radius, pitch=d.pitch, alpha=d.alpha, clearance=CLEARANCE,
@@ -378,13 +378,13 @@ def fea_force(d: Design, positions: int = 4, h: float = FEA_H) -> float | None:
     """Nonlinear-FEA force of the whole design at its ampere-turns and hot-magnet temperature, N.
 
     The mean over ``positions`` commutated positions spaced ``τ/(2·positions)`` (the ripple repeats every
-    ``τ/2``) times the number of poles (quasi-Halbach movers by :mod:`.design_fea`).
+    ``τ/2``) times the number of poles (quasi-Halbach movers by :mod:`.fea.halbach`).
     """
-    from .actuator_fea import force_vs_position
+    from .fea import force_vs_position
 
     model = _fea_model(d, d.ampere_turns)
     if d.topology == "halbach":
-        from .design_fea import commutated_force
+        from .fea import commutated_force
 
         return float(d.poles * commutated_force(model, d.ampere_turns, positions, h))
     x = np.arange(positions) * d.pitch / (2 * positions)
@@ -445,7 +445,7 @@ def demag_field(d: Design, peak_factor: float = 2.0, h: float = FEA_H) -> dict |
     exceeded by all but :data:`DEMAG_QUANTILE` of the magnet volume (``margin``), the worst element's margin
     (``worst``) and the volume fraction past the knee (``demagnetised_fraction``); ``None`` without an FEA model.
     """
-    from .fem import MAGNET as MAGNET_REGION, solve
+    from .fea import MAGNET as MAGNET_REGION, solve
     from .magnets import MU0
 
     out = {"margin": math.inf, "worst": math.inf, "demagnetised_fraction": 0.0}
@@ -453,7 +453,7 @@ def demag_field(d: Design, peak_factor: float = 2.0, h: float = FEA_H) -> dict |
         model = _fea_model(d, sign * peak_factor * d.ampere_turns)
         g = grade(model.magnet)
         if d.topology == "halbach":
-            from .design_fea import solve_halbach
+            from .fea import solve_halbach
 
             h_par, vol = solve_halbach(model, h).magnet_field()
             margin = h_par - g.knee_field_at(model.magnet_temperature)
@@ -711,9 +711,9 @@ def pitch_solution(d: Design, h: float = FEA_H):
     """The solved FEA pitch of a design at its ampere-turns and hot-magnet temperature (coil A on the pole)."""
     model = _fea_model(d, d.ampere_turns)
     if d.topology == "halbach":
-        from .design_fea import solve_halbach
+        from .fea import solve_halbach
 
         return solve_halbach(model, h)
-    from .fem import solve
+    from .fea import solve
 
     return solve(model, h)

@@ -9,7 +9,8 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 from IPython.display import display
 
-from ..drive.converter import HysteresisBridge, TwoPhaseActuator, drive_summary, max_switching_frequency, simulate_drive
+from ..drive.converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency, simulate_drive
+from ..report.drive import drive_summary
 from . import style
 from .controls import columns, guarded, slider
 from .converter_plots import plot_drive
@@ -24,7 +25,7 @@ DURATION = 0.01
 
 
 def summary_html(numbers: dict) -> str:
-    """The numbers of :func:`suspension.drive.converter.drive_summary` as a small HTML table (units in the names)."""
+    """The numbers of :func:`suspension.report.drive.drive_summary` as a small HTML table (units in the names)."""
     def fmt(v):
         if v is None:
             return "—"

@@ -7,7 +7,8 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 from IPython.display import display
 
-from ..rig.workbench import drum_comparison, rig_summary
+from ..report.rig import rig_summary
+from ..rig.workbench import drum_comparison
 from . import style
 from .controls import columns, guarded, slider
 from .workbench_plots import plot_rig
