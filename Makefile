@@ -85,19 +85,31 @@ LAB_FLAGS ?= --no-browser --allow-root --ServerApp.ip=127.0.0.1 --ServerApp.port
 lab: setup
 	$(BIN)/jupyter lab notebooks $(LAB_FLAGS)
 
-# The classroom app: only the chapters' live views and the text that explains them (tools/make_app.py
-# writes them to _build/app), the Voilà template without CDN requests (tools/app_template), idle
-# kernels culled after 10 min, and this machine only.
-APP_DIR   := _build/app
-APP_FLAGS ?= --no-browser --port=8866 --Voila.ip=127.0.0.1 --template=handbook \
-             --MappingKernelManager.cull_idle_timeout=600 --MappingKernelManager.cull_interval=60 \
-             --MappingKernelManager.cull_connected=True
+# The classroom app: only the chapters' live views and the text that explains them, a landing page
+# (tools/make_app.py writes them to _build/app, and the Voilà template in the book's look to
+# _build/app_template). Pre-heated kernels: APP_POOL kernels per chapter have already run it, so a
+# page is ready at once. A closed tab frees its kernel (Voilà's shutdown beacon; a kernel with no open
+# page is also culled after 60 s idle), an open page's kernel is never culled, and pooled kernels are
+# never culled (tools/app_template/handbook_kernels.py). This machine only unless APP_IP says
+# otherwise; set APP_TOKEN to require a token (README, "Serving a class").
+APP_DIR      := _build/app
+APP_TEMPLATE := _build/app_template
+APP_IP    ?= 127.0.0.1
+APP_PORT  ?= 8866
+APP_POOL  ?= 1
+APP_TOKEN ?=
+APP_FLAGS ?= --no-browser --port=$(APP_PORT) --Voila.ip=$(APP_IP) --template=handbook \
+             $(if $(APP_TOKEN),--Voila.token=$(APP_TOKEN)) \
+             --VoilaConfiguration.preheat_kernel=True --VoilaConfiguration.default_pool_size=$(APP_POOL) \
+             --VoilaConfiguration.multi_kernel_manager_class=handbook_kernels.HandbookKernelManager \
+             --MappingKernelManager.cull_idle_timeout=60 --MappingKernelManager.cull_interval=15 \
+             --MappingKernelManager.cull_connected=False
 app-notebooks: setup
-	$(PY) tools/make_app.py --out $(APP_DIR)
+	$(PY) tools/make_app.py --out $(APP_DIR) --template-out $(APP_TEMPLATE)
 
 app: app-notebooks
-	JUPYTER_PATH=$(CURDIR)/tools/app_template MPLBACKEND=module://matplotlib_inline.backend_inline \
-	  $(BIN)/voila $(APP_DIR) $(APP_FLAGS)
+	JUPYTER_PATH=$(CURDIR)/$(APP_TEMPLATE) PYTHONPATH=$(CURDIR)/tools/app_template:$(CURDIR) \
+	  MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/voila $(APP_DIR) $(APP_FLAGS)
 
 # One PDF of the whole book, printed from the built pages by the tests' Chromium (no TeX needed)
 pdf: $(HTML)

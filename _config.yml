@@ -69,9 +69,11 @@ sphinx:
     # Served from the site itself (see `make vendor`); never from a CDN.
     html_static_path: ["_vendor", "book/static"]
     # book/static: readouts, phone layout and the navigation-toggle fix (handbook.js); search snippets
-    # without code or LaTeX (handbook-search.js, search page only, added by book/_ext/site.py)
-    html_css_files: [handbook.css]
-    html_js_files: [handbook.js]
+    # without code or LaTeX (handbook-search.js, search page only, added by book/_ext/site.py);
+    # widget controls: slider and number box side by side at any width, and every control that needs a
+    # kernel disabled and labelled on the static pages (handbook-controls.css/.js)
+    html_css_files: [handbook.css, handbook-controls.css]
+    html_js_files: [handbook.js, handbook-controls.js]
     mathjax_path: mathjax/tex-chtml.js
     nb_ipywidgets_js:
       widgets/require.js: {}

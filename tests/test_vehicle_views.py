@@ -34,8 +34,8 @@ def not_blank(png: bytes) -> bool:
     return a.std() > 5 and a.shape[0] > 200
 
 
-@pytest.mark.parametrize("make, label, value", [(transmissibility_explorer, "b_s (N·s/m)", 2500.0),
-                                                (requirements_explorer, "C (N·s/m)", 1500.0),
+@pytest.mark.parametrize("make, label, value", [(transmissibility_explorer, "damping bₛ (N·s/m)", 2500.0),
+                                                (requirements_explorer, "skyhook C (N·s/m)", 1500.0),
                                                 (ride_explorer, "speed (km/h)", 100.0)])
 def test_live_views_draw_and_redraw(make, label, value):
     view = make()

@@ -15,8 +15,8 @@ def test_explorers_build_and_redraw():
     for make in (requirements_explorer, transmissibility_explorer):
         view = make(TABLE_I)
         sliders = find_sliders(view)
-        assert {"m_s (kg)", "k_s (N/m)", "C (N·s/m)"} <= {s.description for s in sliders}
-        s = next(s for s in sliders if s.description == "C (N·s/m)")
+        assert {"sprung mass mₛ (kg)", "spring kₛ (N/m)", "skyhook C (N·s/m)"} <= {s.description for s in sliders}
+        s = next(s for s in sliders if s.description == "skyhook C (N·s/m)")
         s.value = 1500.0  # triggers a redraw through the package; must not raise
 
 
@@ -62,7 +62,7 @@ def test_invalid_parameter_reaches_the_user_as_message(monkeypatch):
     shown = []
     monkeypatch.setattr(sw, "display", lambda obj: shown.append(obj))
     view = requirements_explorer(TABLE_I)
-    m = next(s for s in find_sliders(view) if s.description == "m_s (kg)")
+    m = next(s for s in find_sliders(view) if s.description == "sprung mass mₛ (kg)")
     m.min = 0.0
     shown.clear()
     m.value = 0.0

@@ -6,8 +6,14 @@ For each chapter ``notebooks/NN-name.ipynb`` it writes ``<out>/NN-name.ipynb`` h
 * the chapter's title and a line saying this is the live app of that chapter;
 * the chapter's import statements (only the imports: nothing heavy runs on opening);
 * for every live view (a code cell calling ``<name>_explorer(...)``, not a precomputed/static
-  one), the Markdown cells just before it, converted to plain text, then the view's cell with
-  any earlier cells that define names it uses.
+  one), the Markdown cells just before it (over any precomputed explorers between them), converted
+  to plain text without the sentences about the static page, a line saying what the view shows (the
+  first paragraph of the view function's docstring), then the view's cell with any earlier cells
+  that define names it uses.
+
+It also writes ``<out>/index.ipynb``, the landing page that lists the chapters, and the app's Voilà
+template into ``<template-out>`` (``tools/app_template`` with the book's theme variables, copied from
+the installed pydata-sphinx-theme CSS that the book uses, and ``book/static/handbook-controls.css``).
 
 Voilà then executes only that: opening a chapter runs its imports and builds its views.
 
@@ -17,15 +23,18 @@ MyST conversion: ``{cite:t}`k``` → "Martins et al. (2006)" (from ``book/refere
 figures and solutions are dropped, admonitions and exercises become bold-headed paragraphs,
 ``(label)=`` targets and equation labels are removed.
 
-Usage: ``python tools/make_app.py [--out _build/app] [notebooks...]``
+Usage: ``python tools/make_app.py [--out _build/app] [--template-out _build/app_template] [notebooks...]``
 """
 
 from __future__ import annotations
 
 import argparse
 import ast
+import importlib
+import inspect
 import json
 import re
+import shutil
 import sys
 from pathlib import Path
 
@@ -180,6 +189,61 @@ def _imports(src: str) -> list[str]:
     return [ast.get_source_segment(src, n) for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
 
 
+STATIC_VIEW = re.compile(r"^\s*[A-Za-z_]\w*_static\(\)\s*$")
+STATIC_WORDS = ("static page", "this page", "precomputed", "kernel", "explorer")
+
+
+def is_static_view(src: str) -> bool:
+    """A cell that only shows a precomputed explorer (``name_static()``)."""
+    return bool(STATIC_VIEW.match(src.strip()))
+
+
+def _drop_static_sentences(text: str) -> str:
+    """Remove the sentences that speak of the book's static page (the app is live)."""
+    out = []
+    for para in text.split("\n\n"):
+        if para.lstrip().startswith("#"):
+            out.append(para)
+            continue
+        sentences = re.split(r"(?<=[.!?])\s+", para)
+        kept = [x for x in sentences if not any(w in x.lower() for w in STATIC_WORDS)
+                and not x.startswith(("The first", "The second", "The two"))]
+        if kept:
+            out.append(" ".join(kept))
+    return "\n\n".join(out)
+
+
+def _from_last_heading(text: str) -> str:
+    """The text from its last heading on (what introduces the view), or all of it if it has none."""
+    paras = text.split("\n\n")
+    heads = [i for i, x in enumerate(paras) if x.lstrip().startswith("#")]
+    return "\n\n".join(paras[heads[-1]:] if heads else paras).strip()
+
+
+def view_summary(src: str, imports: list[str]) -> str:
+    """The first paragraph of the docstring of the view function a cell calls, found through the
+    chapter's imports ("" if it cannot be imported)."""
+    names = LIVE_VIEW.findall(src)
+    if not names:
+        return ""
+    name = names[0]
+    for imp in imports:
+        tree = _parse(imp)
+        if tree is None:
+            continue
+        for node in tree.body:
+            if isinstance(node, ast.ImportFrom) and node.module and any((a.asname or a.name) == name for a in node.names):
+                try:
+                    mod = importlib.import_module(node.module)
+                except Exception:  # noqa: BLE001 - an app without its summary line still works
+                    return ""
+                real = next(a.name for a in node.names if (a.asname or a.name) == name)
+                doc = inspect.getdoc(getattr(mod, real, None)) or ""
+                first = doc.split("\n\n")[0].replace("\n", " ").replace(" (live kernel)", "").strip()
+                return myst_to_markdown(re.sub(r":\w+:`~?([^`]+)`", r"\1", first))
+    return ""
+
+
 def is_live_view(src: str) -> bool:
     names = LIVE_VIEW.findall(src)
     return bool(names) and not any(bad in n for n in names for bad in NOT_LIVE) and "precomputed_explorer" not in src
@@ -209,15 +273,21 @@ def build_app_notebook(nb: dict, chapter: str) -> dict:
         src = "".join(c["source"])
         if c["cell_type"] != "code" or not is_live_view(src):
             continue
-        # the explanation: the Markdown cells right before this view
+        # the explanation: the Markdown cells right before this view, over any precomputed
+        # explorers (their cells and their own Markdown) that stand between
         j = k - 1
         text = []
-        while j >= 0 and cells[j]["cell_type"] == "markdown":
-            text.insert(0, "".join(cells[j]["source"]))
+        while j >= 0 and (cells[j]["cell_type"] == "markdown" or is_static_view("".join(cells[j]["source"]))):
+            if cells[j]["cell_type"] == "markdown":
+                text.insert(0, "".join(cells[j]["source"]))
             j -= 1
-        md = myst_to_markdown("\n\n".join(text))
+        md = _from_last_heading(_drop_static_sentences(myst_to_markdown("\n\n".join(text))))
         if md:
             kept.append({"cell_type": "markdown", "metadata": {}, "source": md})
+        what = view_summary(src, imports)
+        if what:
+            kept.append({"cell_type": "markdown", "metadata": {},
+                         "source": f"<p class='hb-app-view'><b>This view:</b> {what}</p>"})
         # earlier cells that define what the view uses (transitively), imports excepted
         tree = _parse(src)
         need = _names(tree)[1] if tree else set()
@@ -247,13 +317,61 @@ def build_app_notebook(nb: dict, chapter: str) -> dict:
     return {"cells": kept, "metadata": nb.get("metadata", {}), "nbformat": 4, "nbformat_minor": 5}
 
 
+def landing_notebook(chapters: list[tuple[str, str, int]]) -> dict:
+    """The app's first page: what it is and a link to every chapter (file name, title, live views)."""
+    items = "\n".join(f"{n}. [{title}]({name}) — {views} live view{'s' if views > 1 else ''}"
+                      for n, (name, title, views) in enumerate(chapters, 1))
+    text = ("# Electromagnetic active suspensions — the classroom app\n\n"
+            "Each chapter of the handbook with its live views: every slider, box and menu recomputes through "
+            "the `suspension` package on a kernel of its own. The full text, figures and exercises are in the "
+            "book.\n\n"
+            f"<div class='hb-app-chapters'>\n\n{items}\n\n</div>\n\n"
+            "A chapter opens on a kernel that has already run it. Closing its tab frees that kernel.")
+    return {"cells": [{"cell_type": "markdown", "id": "app00", "metadata": {}, "source": text}],
+            "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}},
+            "nbformat": 4, "nbformat_minor": 5}
+
+
+def _theme_variables() -> str:
+    """The CSS custom properties (fonts, colours, heading sizes) of the book's theme, light mode, as one
+    ``:root`` rule: read from the installed pydata-sphinx-theme's own CSS."""
+    import pydata_sphinx_theme
+
+    css = (Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static" / "styles"
+           / "pydata-sphinx-theme.css").read_text(encoding="utf-8")
+    decls: dict[str, str] = {}
+    for m in re.finditer(r"(?:^|})\s*(html|:root|html\[data-theme=light\])\s*\{([^{}]*)\}", css):
+        for d in m.group(2).split(";"):
+            if d.strip().startswith("--") and ":" in d:
+                k, v = d.split(":", 1)
+                decls[k.strip()] = v.strip()
+    body = ";\n  ".join(f"{k}: {v}" for k, v in decls.items())
+    return f"/* copied by tools/make_app.py from pydata-sphinx-theme {pydata_sphinx_theme.__version__} */\n:root {{\n  {body};\n}}\n"
+
+
+def write_template(out: Path) -> Path:
+    """The app's Voilà template folder (``JUPYTER_PATH`` for Voilà), with its static files."""
+    src = ROOT / "tools" / "app_template" / "voila"
+    if out.exists():
+        shutil.rmtree(out)
+    shutil.copytree(src, out / "voila")
+    static = out / "voila" / "templates" / "handbook" / "static"
+    static.mkdir(parents=True, exist_ok=True)
+    (static / "theme-vars.css").write_text(_theme_variables(), encoding="utf-8")
+    shutil.copy(ROOT / "book" / "static" / "handbook-controls.css", static / "handbook-controls.css")
+    shutil.copy(ROOT / "tools" / "app_template" / "handbook-app.css", static / "handbook-app.css")
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("notebooks", nargs="*", type=Path)
     ap.add_argument("--out", type=Path, default=ROOT / "_build" / "app")
+    ap.add_argument("--template-out", type=Path, default=ROOT / "_build" / "app_template")
     args = ap.parse_args(argv)
     paths = args.notebooks or sorted((ROOT / "notebooks").glob("[0-9]*.ipynb"))
     args.out.mkdir(parents=True, exist_ok=True)
+    chapters = []
     for p in paths:
         nb = json.loads(p.read_text(encoding="utf-8"))
         app = build_app_notebook(nb, p.stem)
@@ -262,7 +380,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{p.name}: no live view, skipped")
             continue
         (args.out / p.name).write_text(json.dumps(app, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+        title = app["cells"][0]["source"].splitlines()[0].lstrip("# ").strip()
+        chapters.append((p.name, title, views))
         print(f"{p.name}: {views} live view(s) -> {args.out / p.name}")
+    (args.out / "index.ipynb").write_text(json.dumps(landing_notebook(chapters), indent=1, ensure_ascii=False) + "\n",
+                                          encoding="utf-8")
+    print(f"landing page -> {args.out / 'index.ipynb'}; template -> {write_template(args.template_out)}")
     return 0
 
 

@@ -11,15 +11,21 @@ from ..vehicle.road import ISO8608_CLASSES, RandomRoad, iso8608_psd
 from . import style
 
 
-def _labels_apart(ax, items, min_px: float = 15.0, **text_kw) -> None:
-    """Write ``(x, y, text)`` labels, skipping any that would sit within ``min_px`` of one already written
-    (no overlapping labels); the first item of ``items`` is always written."""
-    placed = []
+def _labels_apart(ax, items, min_px: float = 15.0, alternatives: tuple[float, ...] = (), **text_kw) -> list[str]:
+    """Write ``(x, y, text)`` labels so that none sits within ``min_px`` of one already written: a label
+    that would collide tries each x of ``alternatives`` in turn (same y), and is left out only if all of
+    them collide. Returns the texts left out (the first item of ``items`` is always written)."""
+    placed, left_out = [], []
     for x, y, text in items:
-        px = ax.transData.transform((x, y))
-        if all(np.hypot(*(px - q)) >= min_px for q in placed):
-            ax.text(x, y, text, **text_kw)
-            placed.append(px)
+        for xx in (x, *alternatives):
+            px = ax.transData.transform((xx, y))
+            if all(np.hypot(*(px - q)) >= min_px for q in placed):
+                ax.text(xx, y, text, **text_kw)
+                placed.append(px)
+                break
+        else:
+            left_out.append(text)
+    return left_out
 
 
 def plot_weightings(fs: float = 1000.0, ax: plt.Axes | None = None) -> plt.Axes:
@@ -29,11 +35,12 @@ def plot_weightings(fs: float = 1000.0, ax: plt.Axes | None = None) -> plt.Axes:
     f = np.logspace(-1, np.log10(400), 400)
     fc = np.array(sorted(ISO2631_1_TABLE))
     for j, (name, col) in enumerate((("Wk", "C0"), ("Wd", "C1"))):
-        ax.loglog(f, weighting_gain(f, name), color=col, label=f"{name} analog")
+        tex = f"$W_{name[1]}$"
+        ax.loglog(f, weighting_gain(f, name), color=col, label=f"{tex} analog")
         fd = f[f < fs / 2.2]
         _, h = signal.sosfreqz(weighting_sos(name, fs), worN=fd, fs=fs)
-        ax.loglog(fd, np.abs(h), "--", color=col, lw=0.8, label=f"{name} digital, {fs:.0f} Hz")
-        ax.loglog(fc, [ISO2631_1_TABLE[c][j] / 1000 for c in fc], "o", ms=3, color=col, label=f"{name} ISO 2631-1 table")
+        ax.loglog(fd, np.abs(h), "--", color=col, lw=0.8, label=f"{tex} digital, {fs:.0f} Hz")
+        ax.loglog(fc, [ISO2631_1_TABLE[c][j] / 1000 for c in fc], "o", ms=3, color=col, label=f"{tex} ISO 2631-1 table")
     ax.set_ylim(1e-3, 2)
     ax.set_xlabel("frequency f (Hz)")
     ax.set_ylabel("weighting factor (–)")
@@ -47,21 +54,23 @@ def plot_boundaries(points: dict | None = None, kind: str = "reduced-comfort", a
         _, ax = style.figure(size="wide")
     f = np.logspace(0, np.log10(80), 200)
     items = []
-    for T in FDP_DURATIONS_H:
+    for n, T in enumerate(FDP_DURATIONS_H):
         label = f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
-        ax.loglog(f, [boundary(x, T, kind) for x in f], color="0.6", lw=0.9)
+        ax.loglog(f, [boundary(x, T, kind) for x in f], color="0.6", lw=0.9,
+                  label=f"{kind} boundary, one per exposure time (labelled at right)" if n == 0 else None)
         items.append((85, boundary(80, T, kind), label))
-    ax.set_xlim(1, 160)
+    ax.set_xlim(1, 260)
     if points:
         for k, (label, pts) in enumerate(points.items()):
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "os^"[k % 3], ms=7, label=label,
                       color=style.PALETTE[k])
-        ax.legend(loc="upper left")
+    ax.legend(loc="lower right", fontsize=9)
     ax.set_xlabel("frequency f (Hz)")
     ax.set_ylabel("RMS acceleration (m/s²)")
     ax.set_title(f"ISO 2631 (1985) {kind} boundary, by exposure time", loc="left", fontsize=11)
     ax.figure.canvas.draw()
-    _labels_apart(ax, items, fontsize=10, va="center")
+    # every boundary is labelled: one too close to its neighbour moves to a second column
+    _labels_apart(ax, items, min_px=13, alternatives=(150,), fontsize=9.5, va="center")
     return ax
 
 
@@ -85,7 +94,7 @@ def plot_psd_check(road: RandomRoad, ax: plt.Axes | None = None) -> plt.Axes:
 
 
 def plot_carpet(c: dict, ax: plt.Axes | None = None) -> plt.Axes:
-    """Comfort (a_w) against road holding (tyre-load ratio) over a grid of C and b_s."""
+    """Comfort (:math:`a_w`, m/s²) against road holding (tyre-load ratio) over a grid of C and b_s."""
     if ax is None:
         _, ax = style.figure(size="square")
     A, T = c["a_w"], c["tyre_load_ratio"]
@@ -103,6 +112,6 @@ def plot_carpet(c: dict, ax: plt.Axes | None = None) -> plt.Axes:
                   fontsize=9.5, color=orange, ha="right", va="top")
     ax.margins(x=0.18, y=0.08)
     ax.set_xlabel("RMS dynamic tyre load / static load (%)")
-    ax.set_ylabel("$a_w$, $W_k$-weighted (m/s²)")
+    ax.set_ylabel("$a_w$, $W_k$ weighted RMS (m/s²)")
     ax.legend(loc="upper right", fontsize=9.5)
     return ax

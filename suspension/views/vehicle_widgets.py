@@ -11,10 +11,15 @@ from __future__ import annotations
 
 import ipywidgets as w
 import numpy as np
+import pandas as pd
 
-from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
+from ..vehicle.comfort import comfort_reaction
+from ..vehicle.contact import lift_off
+from ..vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, state_space
 from ..vehicle.requirements import actuator_requirements, paper_run
 from ..vehicle.response import frequency_response
+from ..vehicle.ride import _phasors as phasors
+from ..vehicle.ride import ride_metrics, synthesize
 from ..vehicle.road import ISO8608_CLASSES, SumOfSines, iso8608_road
 from . import style
 from .controls import columns, guarded, slider
@@ -26,12 +31,12 @@ from .vehicle_live import BlitFigure
 def parameter_sliders(params: QuarterCar = TABLE_I) -> dict:
     """Sliders for the quarter-car parameters (SI units, labelled)."""
     return {
-        "sprung_mass": slider(params.sprung_mass, 100, 600, 5, "m_s (kg)"),
-        "unsprung_mass": slider(params.unsprung_mass, 20, 120, 1, "m_u (kg)"),
-        "spring_stiffness": slider(params.spring_stiffness, 5_000, 60_000, 100, "k_s (N/m)"),
-        "tyre_stiffness": slider(params.tyre_stiffness, 80_000, 400_000, 1000, "k_t (N/m)"),
-        "damping": slider(params.damping, 0, 5000, 50, "b_s (N·s/m)"),
-        "skyhook_gain": slider(params.skyhook_gain, 0, 8000, 50, "C (N·s/m)"),
+        "sprung_mass": slider(params.sprung_mass, 100, 600, 5, "sprung mass mₛ (kg)"),
+        "unsprung_mass": slider(params.unsprung_mass, 20, 120, 1, "unsprung mass mᵤ (kg)"),
+        "spring_stiffness": slider(params.spring_stiffness, 5_000, 60_000, 100, "spring kₛ (N/m)"),
+        "tyre_stiffness": slider(params.tyre_stiffness, 80_000, 400_000, 1000, "tyre kₜ (N/m)"),
+        "damping": slider(params.damping, 0, 5000, 50, "damping bₛ (N·s/m)"),
+        "skyhook_gain": slider(params.skyhook_gain, 0, 8000, 50, "skyhook C (N·s/m)"),
     }
 
 
@@ -51,7 +56,8 @@ def _image(fig) -> w.Image:
 
 
 def _table_html(frame) -> str:
-    return frame.to_html(border=0, classes="hb-table", na_rep="—")
+    """A table of the package's numbers; its row and column names are the views' own HTML labels."""
+    return frame.to_html(border=0, classes="hb-table", na_rep="—", escape=False)
 
 
 class RunView:
@@ -165,8 +171,6 @@ class TransmissibilityView:
 
     def set(self, p: QuarterCar) -> None:
         """Put the responses of ``p`` into the artists (without rendering)."""
-        from ..vehicle.quarter_car import invariant_point
-
         for kind in KINDS:
             ss = state_space(p, kind)
             for out, _, _ in TRANSMISSIBILITY:
@@ -232,46 +236,68 @@ class RideView:
         self.blit.fit(self.ax, shown)
 
 
-def ride_explorer() -> w.Widget:
-    """An ISO 8608 road driven at a speed: comfort (a_w, ISO 2631-1 reaction), road holding and requirements."""
-    import pandas as pd
+RIDE_KINDS = ("passive", "electromagnetic")
 
-    from ..vehicle.comfort import comfort_reaction
-    from ..vehicle.contact import lift_off
-    from ..vehicle.ride import _phasors, ride_metrics, synthesize
 
+def ride_state(road_class: str = "C", speed_kmh: float = 60.0, C: float = 3000.0, b_s: float = 1000.0,
+               params: QuarterCar = TABLE_I) -> tuple[dict, pd.DataFrame]:
+    """What the ride view shows at one setting, for the live view and the static explorer alike.
+
+    ``road_class`` an ISO 8608 class, ``speed_kmh`` (km/h), skyhook gain ``C`` and damping ``b_s``
+    (N·s/m) on top of ``params`` (the other quarter-car parameters). Returns the body-acceleration
+    histories ``{kind: (t (s), a (m/s²))}`` of the passive and skyhook suspensions and the table of
+    their ride figures (one column per suspension, units in the row names).
+    """
+    road = iso8608_road(road_class, float(speed_kmh) / 3.6)
+    rows, series = {}, {}
+    for kind, p in (("passive", params.with_(damping=float(b_s))),
+                    ("electromagnetic", params.with_(damping=float(b_s), skyhook_gain=float(C)))):
+        m = ride_metrics(p, kind, road)
+        lo = lift_off(p, kind, road)
+        rows[SUSPENSION_STYLE[kind]["label"]] = {
+            "a<sub>w</sub> at the body, ISO 2631-1 W<sub>k</sub> (m/s²)": f"{m['a_w']:.3f}",
+            "reaction (ISO 2631-1 Annex C)": comfort_reaction(m["a_w"]),
+            "RMS dynamic tyre load / static (%)": f"{100 * m['tyre_load_ratio']:.1f}",
+            "time airborne, linear model (%)": f"{100 * lo['fraction']:.2f}"
+            + (" — linear model invalid" if lo["flagged"] else ""),
+            "stroke, one road period (mm)": f"{1e3 * m['stroke']:.1f}",
+            "RMS force (N)": f"{m['rms_force']:.0f}", "peak force (N)": f"{m['peak_force']:.0f}",
+            "largest relative velocity (m/s)": f"{m['max_velocity']:.2f}",
+            "RMS power (W)": f"{m['rms_power']:.0f}"}
+        series[kind] = synthesize(road, phasors(p, kind, road, ("a_s",))["a_s"])
+    return series, pd.DataFrame(rows)
+
+
+def ride_caption(road_class: str, speed_kmh: float, C: float, b_s: float) -> str:
+    """The ride view's caption at one setting (the live view and the static explorer print the same)."""
+    return f"class {road_class}, {speed_kmh:.0f} km/h, C = {C:.0f}, $b_s$ = {b_s:.0f} N·s/m"
+
+
+def ride_explorer(params: QuarterCar = TABLE_I) -> w.Widget:
+    """An ISO 8608 road driven at a speed: the comfort, road-holding and actuator figures of the passive
+    and skyhook suspensions, for any road class, speed, gain, damping, sprung mass and spring (live kernel).
+
+    :func:`ride_state` computes what it shows, as it does for the static explorer."""
     cls = w.Dropdown(options=list(ISO8608_CLASSES)[:6], value="C", description="road class")
     v = slider(60, 10, 150, 5, "speed (km/h)")
-    C = slider(3000, 0, 8000, 100, "C (N·s/m)")
-    b = slider(1000, 0, 5000, 50, "b_s (N·s/m)")
+    C = slider(params.skyhook_gain, 0, 8000, 100, "skyhook C (N·s/m)")
+    b = slider(params.damping, 0, 5000, 50, "damping bₛ (N·s/m)")
+    ms = slider(params.sprung_mass, 100, 600, 5, "sprung mass mₛ (kg)")
+    ks = slider(params.spring_stiffness, 5_000, 60_000, 100, "spring kₛ (N/m)")
     view = RideView()
     image, table, out = _image(view.fig), w.HTML(), w.Output()
 
     def draw(*_):
         def body():
-            road = iso8608_road(cls.value, v.value / 3.6)
-            rows, series = {}, {}
-            for kind, p in (("passive", TABLE_I.with_(damping=b.value)),
-                            ("electromagnetic", TABLE_I.with_(damping=b.value, skyhook_gain=C.value))):
-                m = ride_metrics(p, kind, road)
-                lo = lift_off(p, kind, road)
-                rows[kind] = {"a_w (m/s², ISO 2631-1 W_k, at the body)": f"{m['a_w']:.3f}",
-                              "reaction (ISO 2631-1 Annex C)": comfort_reaction(m["a_w"]),
-                              "RMS dynamic tyre load / static (%)": f"{100 * m['tyre_load_ratio']:.1f}",
-                              "time airborne, linear model (%)": f"{100 * lo['fraction']:.2f}"
-                              + (" — linear model invalid" if lo["flagged"] else ""),
-                              "stroke, one road period (mm)": f"{1e3 * m['stroke']:.1f}",
-                              "RMS force (N)": f"{m['rms_force']:.0f}", "peak force (N)": f"{m['peak_force']:.0f}",
-                              "largest relative velocity (m/s)": f"{m['max_velocity']:.2f}",
-                              "RMS power (W)": f"{m['rms_power']:.0f}"}
-                series[kind] = synthesize(road, _phasors(p, kind, road, ("a_s",))["a_s"])
-            image.value = view.update(series)
-            table.value = _table_html(pd.DataFrame(rows))
+            p = params.with_(sprung_mass=ms.value, spring_stiffness=ks.value)
+            series, frame = ride_state(cls.value, v.value, C.value, b.value, p)
+            image.value = view.update(series, ride_caption(cls.value, v.value, C.value, b.value))
+            table.value = _table_html(frame)
         guarded(out, body)
 
-    for x in (cls, v, C, b):
+    for x in (cls, v, C, b, ms, ks):
         x.observe(draw, names="value")
     draw()
-    root = w.VBox([columns([cls, v], [C, b]), out, image, table])
+    root = w.VBox([columns([cls, v, C], [b, ms, ks]), out, image, table])
     root.redraw = draw
     return root
