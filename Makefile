@@ -11,13 +11,14 @@ HTML    := _build/html/index.html
 # the inline backend whatever MPLBACKEND the caller exported, so that every figure is in the book
 JB      := MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter-book build . -W -n --keep-going
 
-.PHONY: help setup book pdf test test-package test-notebooks record test-book test-browser lab app app-notebooks reproduce bench clean
+.PHONY: help setup book pdf test test-package test-notebooks record test-book test-browser lab app app-notebooks hub reproduce bench clean
 
 help:
 	@echo "make book       build the handbook (sets up .venv and assets first) and print where to open it"
 	@echo "make test       run every test: package, notebooks (nbval), book build with warnings as errors, browser"
 	@echo "make lab        JupyterLab on http://127.0.0.1:8888 (headless, works as root; open the printed URL)"
 	@echo "make app        the classroom app: every chapter's live views with Voilà on http://127.0.0.1:8866"
+	@echo "make hub        the app through JupyterHub, one server per user (jupyterhub_config.py)"
 	@echo "make pdf        the whole book as one PDF, _build/html/handbook.pdf (Chromium prints the built pages)"
 	@echo "make reproduce  print the paper's numbers beside ours"
 	@echo "make bench      print the benchmark figures (no pass/fail)"
@@ -110,6 +111,11 @@ app-notebooks: setup
 app: app-notebooks
 	JUPYTER_PATH=$(CURDIR)/$(APP_TEMPLATE) PYTHONPATH=$(CURDIR)/tools/app_template:$(CURDIR) \
 	  MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/voila $(APP_DIR) $(APP_FLAGS)
+
+# JupyterHub for a class beyond one machine: every user gets the app as Voilà pages in a server of their
+# own (jupyterhub_config.py: dummy authenticator and local processes on 127.0.0.1 as written)
+hub: app-notebooks
+	PATH=$(CURDIR)/node_modules/.bin:$(CURDIR)/$(BIN):$$PATH $(BIN)/jupyterhub -f jupyterhub_config.py
 
 # One PDF of the whole book, printed from the built pages by the tests' Chromium (no TeX needed)
 pdf: $(HTML)

@@ -1,14 +1,17 @@
-"""Time to first interaction of the classroom app (``make app``), per chapter, on this machine.
+"""Time to first interaction of the classroom app (``make app``), per chapter, on this machine, and the
+helpers the load bench (``bench/app_load_bench.py``) and the browser tests (``tests/browser/test_app.py``)
+share: build the app, start Voilà as ``make app`` does (same flags, a free 127.0.0.1 port), list its
+kernels with their memory, and drive a chapter in Debian's Chromium (every request off 127.0.0.1
+blocked and counted).
 
-Generates the app notebooks (tools/make_app.py), starts Voilà as ``make app`` does on a free
-127.0.0.1 port, and for each chapter opens it in Debian's Chromium (every request off
-127.0.0.1 blocked and counted) and measures the seconds from navigation until the first live
-slider is on screen, then from a slider step until the view's output changes.
-Prints one line per chapter; no pass/fail (the browser tests hold the limits).
+For each chapter it opens the page once the pre-heated pools are full (warm) and measures the seconds
+from navigation until the first live slider is on screen with its figure, then from a slider step until
+the view's output changes. Prints one line per chapter; no pass/fail (the browser tests hold the limits).
 """
 
 from __future__ import annotations
 
+import asyncio
 import os
 import shutil
 import socket
@@ -22,6 +25,13 @@ ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+#: the flags of the Makefile's ``app`` target (APP_FLAGS), but the port
+APP_FLAGS = ["--no-browser", "--Voila.ip=127.0.0.1", "--template=handbook",
+             "--VoilaConfiguration.preheat_kernel=True",
+             "--VoilaConfiguration.multi_kernel_manager_class=handbook_kernels.HandbookKernelManager",
+             "--MappingKernelManager.cull_idle_timeout=60", "--MappingKernelManager.cull_interval=15",
+             "--MappingKernelManager.cull_connected=False"]
+SLIDER = ".widget-hslider .noUi-handle"
 
 
 def free_port() -> int:
@@ -30,15 +40,24 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_app(app_dir: Path, log) -> tuple[subprocess.Popen, str]:
+def build_app(where: Path) -> tuple[Path, Path]:
+    """The app's notebooks and template (tools/make_app.py) under ``where``."""
+    app_dir, template = where / "app", where / "app_template"
+    subprocess.run([sys.executable, str(ROOT / "tools" / "make_app.py"), "--out", str(app_dir),
+                    "--template-out", str(template)], check=True, stdout=subprocess.DEVNULL)
+    return app_dir, template
+
+
+def start_app(app_dir: Path, template: Path, log, pool: int = 1, timeout_s: float = 60.0) -> tuple[subprocess.Popen, str]:
+    """Voilà over ``app_dir`` as ``make app`` starts it, with ``pool`` pre-heated kernels per chapter."""
     port = free_port()
     exe = shutil.which("voila", path=str(Path(sys.executable).parent)) or "voila"
-    env = {**os.environ, "MPLBACKEND": "module://matplotlib_inline.backend_inline",
-           "JUPYTER_PATH": str(ROOT / "tools" / "app_template")}
-    proc = subprocess.Popen([exe, str(app_dir), "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-                             "--template=handbook", "--MappingKernelManager.cull_idle_timeout=600",
-                             "--MappingKernelManager.cull_interval=60"], stdout=log, stderr=subprocess.STDOUT, env=env)
-    deadline = time.time() + 60
+    env = {**os.environ, "MPLBACKEND": "module://matplotlib_inline.backend_inline", "JUPYTER_PATH": str(template),
+           "PYTHONPATH": os.pathsep.join([str(ROOT / "tools" / "app_template"), str(ROOT),
+                                          os.environ.get("PYTHONPATH", "")])}
+    proc = subprocess.Popen([exe, str(app_dir), f"--port={port}", f"--VoilaConfiguration.default_pool_size={pool}",
+                             *APP_FLAGS], stdout=log, stderr=subprocess.STDOUT, env=env)
+    deadline = time.time() + timeout_s
     while time.time() < deadline:
         try:
             with socket.create_connection(("127.0.0.1", port), timeout=1):
@@ -49,71 +68,134 @@ def start_app(app_dir: Path, log) -> tuple[subprocess.Popen, str]:
     raise RuntimeError("Voilà did not start")
 
 
+def stop_app(proc: subprocess.Popen) -> None:
+    proc.terminate()
+    try:
+        proc.wait(15)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+def kernels(proc: subprocess.Popen) -> list[tuple[int, int]]:
+    """(pid, resident memory in bytes) of every kernel the app runs (its ipykernel children)."""
+    out = subprocess.run(["ps", "--ppid", str(proc.pid), "-o", "pid=,rss=,args="], capture_output=True, text=True).stdout
+    return [(int(p), 1024 * int(r)) for p, r, *cmd in (line.split(None, 2) for line in out.splitlines())
+            if cmd and "ipykernel" in cmd[0]]
+
+
+def wait_for_pools(log_path: Path, chapters: int, timeout_s: float = 600.0) -> float:
+    """Seconds until Voilà has reported every chapter's pool filled (read from its log)."""
+    t0 = time.time()
+    while time.time() - t0 < timeout_s:
+        text = log_path.read_text(errors="replace")
+        if text.count("is filled with") >= chapters:
+            return time.time() - t0
+        time.sleep(1.0)
+    raise TimeoutError(f"the pre-heated pools were not filled within {timeout_s:.0f} s")
+
+
 #: what a reader sees change: every image (an Output's inline PNG or an Image widget's blob URL) and
 #: the text of outputs and HTML widgets
 SIGNATURE = """() => [...document.querySelectorAll('.jp-OutputArea-output img')].map(i => i.src.length + i.src.slice(-48)).join(',')
     + '|' + [...document.querySelectorAll('.widget-output, .widget-html')].map(o => o.innerText.slice(0, 2000)).join('|')"""
+READY = "() => document.querySelectorAll('.jp-OutputArea-output img, .widget-output img').length > 0"
 
 
-def open_chapter(browser, url: str, name: str, timeout_s: float = 120.0) -> dict:
-    """Open one app chapter; seconds to the first usable slider, to an output change after a step,
-    and the requests that tried to leave the machine."""
-    ctx = browser.new_context(viewport={"width": 1300, "height": 900})
-    external: list[str] = []
-
-    def route(r):
+def _route(external: list[str]):
+    async def route(r):
         u = r.request.url
         if u.startswith(("http://127.0.0.1", "ws://127.0.0.1", "data:", "blob:", "about:")):
-            r.continue_()
+            await r.continue_()
         else:
             external.append(u)
-            r.abort()
+            await r.abort()
+    return route
 
-    ctx.route("**/*", route)
-    pg = ctx.new_page()
+
+async def session(browser, url: str, name: str, duration_s: float = 0.0, timeout_s: float = 120.0,
+                  close: bool = True) -> dict:
+    """One student: open chapter ``name``, wait for its first usable slider (seconds from navigation),
+    then step sliders for ``duration_s`` seconds, timing each step until the view changes.
+
+    Returns ``first_s``, ``latencies_s`` (one per step), ``external`` (requests that tried to leave
+    the machine) and, with ``close=False``, the open ``context``."""
+    ctx = await browser.new_context(viewport={"width": 1300, "height": 900})
+    external: list[str] = []
+    await ctx.route("**/*", _route(external))
+    pg = await ctx.new_page()
     t0 = time.perf_counter()
-    pg.goto(f"{url}/voila/render/{name}", timeout=timeout_s * 1000)
-    handle = pg.locator(".widget-slider .noUi-handle, .widget-hslider .noUi-handle").first
-    handle.wait_for(state="visible", timeout=timeout_s * 1000)
-    pg.wait_for_function("() => document.querySelectorAll('.jp-OutputArea-output img, .widget-output img').length > 0",
-                         timeout=timeout_s * 1000)
+    await pg.goto(f"{url}/voila/render/{name}", timeout=timeout_s * 1000)
+    await pg.locator(SLIDER).first.wait_for(state="visible", timeout=timeout_s * 1000)
+    await pg.wait_for_function(READY, timeout=timeout_s * 1000)
     first = time.perf_counter() - t0
-    before = pg.evaluate(SIGNATURE)
-    handle.focus()
-    t1 = time.perf_counter()
-    pg.keyboard.press("ArrowRight")
-    pg.wait_for_function(f"(b) => ({SIGNATURE})() !== b", arg=before, timeout=timeout_s * 1000)
-    update = time.perf_counter() - t1
-    ctx.close()
-    return {"chapter": name, "first_interaction_s": first, "update_s": update, "external": external}
+    latencies = []
+    handles = pg.locator(SLIDER)
+    n = await handles.count()
+    t_end = time.perf_counter() + duration_s
+    k = 0
+    while time.perf_counter() < t_end:
+        before = await pg.evaluate(SIGNATURE)
+        h = handles.nth(k % min(n, 3))
+        await h.focus()
+        t1 = time.perf_counter()
+        await pg.keyboard.press("ArrowRight" if (k // 3) % 2 == 0 else "ArrowLeft")
+        try:
+            await pg.wait_for_function(f"(b) => ({SIGNATURE})() !== b", arg=before, timeout=60000)
+            latencies.append(time.perf_counter() - t1)
+        except Exception:  # noqa: BLE001 - a step that changed nothing within 60 s counts as 60 s
+            latencies.append(60.0)
+        k += 1
+    out = {"chapter": name, "first_s": first, "latencies_s": latencies, "external": external}
+    if close:
+        await ctx.close()
+    else:
+        out["context"] = ctx
+    return out
+
+
+def percentile(xs: list[float], q: float) -> float:
+    xs = sorted(xs)
+    if not xs:
+        return float("nan")
+    i = min(len(xs) - 1, max(0, round(q / 100 * (len(xs) - 1))))
+    return xs[i]
+
+
+async def _warm_all(url: str, names: list[str]) -> list[dict]:
+    from playwright.async_api import async_playwright
+
+    out = []
+    async with async_playwright() as p:
+        b = await p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        for name in names:
+            try:
+                out.append(await session(b, url, name, duration_s=3.0))
+            except Exception as err:  # report and go on with the next chapter
+                out.append({"chapter": name, "error": str(err).splitlines()[0]})
+        await b.close()
+    return out
 
 
 def main() -> int:
-    from playwright.sync_api import sync_playwright
-
     with tempfile.TemporaryDirectory() as tmp:
-        app_dir = Path(tmp) / "app"
-        subprocess.run([sys.executable, str(ROOT / "tools" / "make_app.py"), "--out", str(app_dir)], check=True,
-                       stdout=subprocess.DEVNULL)
-        log = open(Path(tmp) / "voila.log", "w+")
-        proc, url = start_app(app_dir, log)
-        try:
-            with sync_playwright() as p:
-                b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-                for nb in sorted(app_dir.glob("*.ipynb")):
-                    try:
-                        r = open_chapter(b, url, nb.name)
-                        print(f"{nb.stem:28s} first interaction {r['first_interaction_s']:6.1f} s   "
-                              f"slider step -> output {r['update_s']:5.2f} s   off-machine requests {len(r['external'])}")
-                    except Exception as err:  # report and go on with the next chapter
-                        print(f"{nb.stem:28s} FAILED: {str(err).splitlines()[0]}")
-                b.close()
-        finally:
-            proc.terminate()
+        app_dir, template = build_app(Path(tmp))
+        names = sorted(p.name for p in app_dir.glob("[0-9]*.ipynb"))
+        log_path = Path(tmp) / "voila.log"
+        with open(log_path, "w+") as log:
+            proc, url = start_app(app_dir, template, log)
             try:
-                proc.wait(10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+                filled = wait_for_pools(log_path, len(names) + 1)
+                print(f"pre-heated pools filled {filled:.0f} s after start ({len(names)} chapters + landing page)")
+                for r in asyncio.run(_warm_all(url, names)):
+                    if "error" in r:
+                        print(f"{r['chapter']:28s} FAILED: {r['error']}")
+                        continue
+                    lat = r["latencies_s"]
+                    print(f"{r['chapter']:28s} first slider {r['first_s']:5.1f} s   slider step -> output "
+                          f"median {percentile(lat, 50):5.2f} s   off-machine requests {len(r['external'])}")
+                    time.sleep(2.0)  # let the pool refill before the next chapter
+            finally:
+                stop_app(proc)
     return 0
 
 

@@ -88,8 +88,8 @@ def main() -> None:
         _run(kc, SETUP)
         if old_src:
             _run(kc, f"old = _load_old({old_src!r})")
-        cases = [("transmissibility (b_s)", "transmissibility_explorer()", "b_s (N·s/m)", np.linspace(500, 2000, 16)),
-                 ("requirements (C)", "requirements_explorer()", "C (N·s/m)", np.linspace(2000, 4000, 16)),
+        cases = [("transmissibility (b_s)", "transmissibility_explorer()", "damping bₛ (N·s/m)", np.linspace(500, 2000, 16)),
+                 ("requirements (C)", "requirements_explorer()", "skyhook C (N·s/m)", np.linspace(2000, 4000, 16)),
                  ("ride (speed)", "ride_explorer()", "speed (km/h)", np.linspace(20, 140, 13))]
         print(f"live views, real kernel (inline backend), comm update -> idle; load {open('/proc/loadavg').read().split()[0]}")
         for name, make, label, values in cases:

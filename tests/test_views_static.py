@@ -2,6 +2,7 @@
 the page weight, and render errors shown as a message."""
 
 import io
+import re
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
@@ -166,3 +167,73 @@ def test_page_weight_of_a_full_explorer():
     plt.close(fig)
     fig, _ = render(3000)
     assert len(static._png(fig)) < len(buf.getvalue())
+
+
+def test_png_takes_pixels_and_gives_a_palette_png():
+    import io as _io
+
+    import numpy as _np
+    from PIL import Image as _Image
+
+    from suspension.views.static import _png
+
+    pixels = _np.zeros((40, 60, 4), dtype=_np.uint8)
+    pixels[..., 3] = 255
+    pixels[10:20, :, 0] = 200
+    img = _Image.open(_io.BytesIO(_png(pixels)))
+    assert img.size == (60, 40) and img.mode == "P"
+    rgb = _np.asarray(img.convert("RGB"))
+    assert tuple(rgb[15, 30]) == (200, 0, 0) and tuple(rgb[5, 30]) == (0, 0, 0)
+
+
+def test_mass_explorer_shows_the_invariant_gain_of_each_sprung_mass():
+    """The invariant point's gain is k_t/m_s (closed form): the body explorer's numbers follow m_s."""
+    from suspension import TABLE_I
+    from suspension.views.vehicle_explorers import render_transmissibility
+
+    for m_s in (200.0, 400.0):
+        pixels, text = render_transmissibility(sprung_mass=m_s)
+        assert pixels.ndim == 3 and pixels.shape[2] == 4
+        assert f"= {TABLE_I.tyre_stiffness / m_s:.0f} s<sup>" in text
+
+
+def test_grade_explorer_working_point_is_the_recoil_line_closed_form():
+    """No current: B_m = B_r(T) P_c / (μ_r + P_c) on the straight recoil line, for any grade and temperature;
+    flux and force scale with B_m from the N35, 20 °C design."""
+    import re as _re
+
+    from suspension.machine.magnets import grade
+    from suspension.machine.sizing import table_v_design
+    from suspension.views.magnet_widgets import render_grade
+
+    d = table_v_design()
+    pc = d.hm / (2 * d.air_gap)
+    ref = grade("N35").remanence * pc / (grade("N35").recoil_permeability + pc)
+    for name, T in (("N42SH", 100.0), ("Y30", 20.0), ("SmCo5", 140.0)):
+        g = grade(name)
+        expected = g.remanence_at(T) * pc / (g.recoil_permeability + pc)
+        _, html = render_grade(name, T)
+        cells = dict(_re.findall(r"<th[^>]*>(.*?)</th><td>(.*?)</td>", html))
+        assert float(cells["working flux density B<sub>m</sub>, no current (T)"]) == pytest.approx(expected, abs=6e-4)
+        assert float(cells["flux per magnet (mWb)"]) == pytest.approx(1e3 * d.flux_per_magnet * expected / ref, abs=6e-4)
+
+
+def test_grade_explorer_refuses_a_temperature_outside_the_datasheet_range():
+    from suspension.views.magnet_widgets import render_grade
+
+    with pytest.raises(ValueError, match="temperature"):
+        render_grade("N35", 400.0)
+
+
+def test_ride_explorer_and_its_static_form_show_the_same_table():
+    """One computation (ride_state) for the live view and the precomputed explorer."""
+    from suspension.views import vehicle_explorers as vx
+    from suspension.views.controls import find_sliders
+    from suspension.views.vehicle_widgets import ride_explorer
+
+    _, static_table = vx.render_ride("C", 70.0)
+    view = ride_explorer()
+    next(s for s in find_sliders(view) if s.description == "speed (km/h)").value = 70.0
+    live_table = view.children[-1].value
+    strip = lambda t: re.sub(r"\s+", " ", re.sub(r"<table[^>]*>", "<table>", t))  # noqa: E731
+    assert strip(live_table) == strip(static_table)

@@ -1,12 +1,15 @@
-"""The classroom app (``make app``): every chapter interactive within 20 s on this machine, a
-slider step updates the output, nothing requested off the machine, no raw MyST or solutions."""
+"""The classroom app (``make app``) holds a class: four students opening chapters at once get a usable
+slider within 20 s on this machine (2 cores), a student opening a chapter from a warm pool within 3 s,
+a slider step updates the output, each kernel stays under 400 MiB, a closed tab's kernel is freed
+within 90 s, a page that is open is never culled, nothing is requested off the machine, and the app's
+notebooks carry no raw MyST, no solutions, and text for every view."""
 
 from __future__ import annotations
 
+import asyncio
 import importlib.util
 import json
-import subprocess
-import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -16,38 +19,94 @@ spec = importlib.util.spec_from_file_location("app_bench", ROOT / "bench" / "app
 app_bench = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(app_bench)
 
-APP_LIMIT_S = 20.0
+COLD_LIMIT_S = 20.0     # four students at once, 2 cores
+WARM_LIMIT_S = 3.0      # one student, kernel from the pre-heated pool
+FREED_LIMIT_S = 90.0    # a closed tab's kernel
+KERNEL_LIMIT = 400 * 2 ** 20
 
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory):
-    out = tmp_path_factory.mktemp("app")
-    subprocess.run([sys.executable, str(ROOT / "tools" / "make_app.py"), "--out", str(out)], check=True,
-                   stdout=subprocess.DEVNULL)
-    log = open(out / "voila.log", "w+")
-    proc, url = app_bench.start_app(out, log)
-    yield out, url
-    proc.terminate()
+    where = tmp_path_factory.mktemp("app")
+    app_dir, template = app_bench.build_app(where)
+    log_path = where / "voila.log"
+    log = open(log_path, "w+")
+    proc, url = app_bench.start_app(app_dir, template, log, pool=1)
     try:
-        proc.wait(10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+        app_bench.wait_for_pools(log_path, len(list(app_dir.glob("*.ipynb"))))
+        yield app_dir, url, proc, log_path
+    finally:
+        app_bench.stop_app(proc)
+        log.close()
 
 
-def test_app_notebooks_are_plain(app):
-    out, _ = app
-    nbs = sorted(out.glob("*.ipynb"))
-    assert len(nbs) >= 5
+def test_app_notebooks_are_plain_and_explain_every_view(app):
+    app_dir = app[0]
+    nbs = sorted(app_dir.glob("[0-9]*.ipynb"))
+    assert len(nbs) >= 5 and (app_dir / "index.ipynb").exists()
+    landing = "".join(c["source"] for c in json.loads((app_dir / "index.ipynb").read_text())["cells"])
     for nb in nbs:
+        assert f"]({nb.name})" in landing, f"the landing page does not list {nb.name}"
         cells = json.loads(nb.read_text(encoding="utf-8"))["cells"]
         text = "\n".join(c["source"] for c in cells if c["cell_type"] == "markdown")
         assert "{cite" not in text and "{numref" not in text and "{glue" not in text and ":::" not in text
         assert "{solution" not in text and "```{" not in text
+        assert "static page" not in text and "first setting only" not in text
+        for k, c in enumerate(cells):
+            if c["cell_type"] == "code" and c["source"].strip().endswith("_explorer()"):
+                assert cells[k - 1]["cell_type"] == "markdown" and "This view:" in cells[k - 1]["source"], \
+                    f"{nb.name}: no text before {c['source'].strip()}"
 
 
-def test_each_chapter_interactive_within_limit(chromium, app):
-    out, url = app
-    for nb in sorted(out.glob("*.ipynb")):
-        r = app_bench.open_chapter(chromium, url, nb.name, timeout_s=60)
-        assert r["first_interaction_s"] <= APP_LIMIT_S, f"{nb.name}: {r['first_interaction_s']:.1f} s"
-        assert r["external"] == [], f"{nb.name} requested {r['external']}"
+def test_four_students_at_once_then_tabs_closed(app):
+    from playwright.async_api import async_playwright
+
+    app_dir, url, proc, _ = app
+    names = ["01-requirements.ipynb", "02-magnetic-design.ipynb", "05-comfort.ipynb", "07-control.ipynb"]
+
+    async def run():
+        async with async_playwright() as p:
+            b = await p.chromium.launch(executable_path=app_bench.CHROMIUM, args=app_bench.ARGS)
+            runs = await asyncio.gather(*(app_bench.session(b, url, n, duration_s=10.0, close=False) for n in names))
+            during = app_bench.kernels(proc)
+            # an open page is never culled: 80 s with no use (longer than the 60 s idle timeout)
+            await asyncio.sleep(80)
+            still = {pid for pid, _ in app_bench.kernels(proc)}
+            for r in runs:
+                await r.pop("context").close()
+            await b.close()
+            return runs, during, still
+
+    runs, during, still = asyncio.run(run())
+    for r in runs:
+        assert r["first_s"] <= COLD_LIMIT_S, f"{r['chapter']}: first slider after {r['first_s']:.1f} s"
+        assert r["latencies_s"] and max(r["latencies_s"]) < 60, f"{r['chapter']}: a slider step changed nothing"
+        assert r["external"] == [], f"{r['chapter']} requested {r['external']}"
+    assert all(rss <= KERNEL_LIMIT for _, rss in during), [rss // 2 ** 20 for _, rss in during]
+    assert {pid for pid, _ in during} <= still, "a kernel with an open page was culled"
+    pools = len(list(app_dir.glob("*.ipynb")))
+    t0 = time.time()
+    while time.time() - t0 < FREED_LIMIT_S + 15:
+        if len(app_bench.kernels(proc)) <= pools:
+            break
+        time.sleep(5)
+    left = len(app_bench.kernels(proc)) - pools
+    assert left <= 0, f"{left} closed tabs still hold their kernels {time.time() - t0:.0f} s after closing"
+    assert time.time() - t0 <= FREED_LIMIT_S
+
+
+def test_a_chapter_opens_warm_within_limit(app):
+    from playwright.async_api import async_playwright
+
+    app_dir, url, proc, log_path = app
+    app_bench.wait_for_pools(log_path, 2 * len(list(app_dir.glob("*.ipynb"))) - 4)  # refilled after the class
+
+    async def run():
+        async with async_playwright() as p:
+            b = await p.chromium.launch(executable_path=app_bench.CHROMIUM, args=app_bench.ARGS)
+            r = await app_bench.session(b, url, "01-requirements.ipynb", duration_s=2.0)
+            await b.close()
+            return r
+
+    r = asyncio.run(run())
+    assert r["first_s"] <= WARM_LIMIT_S, f"first slider after {r['first_s']:.1f} s from a warm pool"

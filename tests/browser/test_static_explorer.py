@@ -165,3 +165,70 @@ def test_clipping_check_sees_a_clipped_readout(chromium, served):
         assert len(clipped) == 1 and clipped[0].startswith("190000")
     finally:
         page.close()
+
+
+#: every control in a kernel-less view outside the precomputed explorers that can still be used, the
+#: number boxes whose slider track runs under them, and the dropdowns whose text is cut
+DEAD_CONTROLS_JS = """() => {
+  const views = [...document.querySelectorAll('.jupyter-widgets-disconnected')];
+  const usable = [...document.querySelectorAll('.jupyter-widgets-disconnected input, .jupyter-widgets-disconnected select, '
+      + '.jupyter-widgets-disconnected button, .jupyter-widgets-disconnected .noUi-handle')]
+    .filter(e => !e.closest('.hb-explorer') && !(e.disabled || e.getAttribute('tabindex') === '-1'));
+  const overlaps = [...document.querySelectorAll('.hb-control')].filter(c => {
+    const t = c.querySelector('.noUi-target'), e = c.querySelector('.hb-entry');
+    if (!t || !e) return false;
+    const a = t.getBoundingClientRect(), b = e.getBoundingClientRect();
+    return a.width > 0 && a.right > b.left && a.left < b.right && a.top < b.bottom && b.top < a.bottom; });
+  const narrow = [...document.querySelectorAll('.hb-control .noUi-target')].filter(t => t.getBoundingClientRect().width < 60);
+  const cut = [...document.querySelectorAll('.widget-dropdown select')].filter(s => {
+    const o = s.options[s.selectedIndex]; if (!o) return false;
+    const c = document.createElement('canvas').getContext('2d'); c.font = getComputedStyle(s).font;
+    return c.measureText(o.text).width > s.clientWidth - 24; });
+  return {views: views.length, usable: usable.length, labels: document.querySelectorAll('.hb-live-label').length,
+          dead: document.querySelectorAll('.hb-dead').length, overlaps: overlaps.length, narrow: narrow.length,
+          cut: cut.map(s => s.options[s.selectedIndex].text)};
+}"""
+
+
+@pytest.mark.parametrize("width", [320, 390, 1400, 1920])
+def test_kernel_only_controls_are_disabled_and_labelled_and_never_overlap(chromium, served, width):
+    """On a page with no kernel (the static site): every live-only control of a view is disabled (not
+    focusable), the view says where it is live, the explorer's slider still works, and no slider track
+    runs under its number box nor is a dropdown's text cut, from a 320 px phone to a 1920 px screen."""
+    import ipywidgets as w
+
+    from suspension.views.controls import columns, slider
+
+    tmp, url = served
+    kind = w.Dropdown(options=[("electromagnetic (paper eq. (6))", "electromagnetic"), ("passive", "passive")],
+                      value="electromagnetic", description="suspension")
+    window = w.ToggleButtons(options=["start-up", "steady-state"], description="window")
+    live = columns([slider(290, 100, 600, 5, "sprung mass mₛ (kg)"), slider(190000, 80000, 400000, 1000, "tyre kₜ (N/m)")],
+                   [slider(3000, 0, 8000, 50, "skyhook C (N·s/m)"), kind, window], title=["Quarter car", "Road"])
+    explorer = precomputed_explorer(render, [Axis("C", "C (N·s/m)", [0, 3000], 3000, "{:.0f}")])
+    plt.close("all")
+    _page(tmp, [w.VBox([live]), explorer])
+    for name in ("handbook-controls.css", "handbook-controls.js"):
+        shutil.copy(ROOT / "book" / "static" / name, tmp / name)
+    html = (tmp / "index.html").read_text(encoding="utf-8").replace(
+        "</head>", '<link rel="stylesheet" href="handbook-controls.css"><script src="handbook-controls.js"></script></head>')
+    (tmp / "index.html").write_text(html, encoding="utf-8")
+    page = Page(chromium, width, 900)
+    try:
+        page.page.goto(url + "/index.html", wait_until="networkidle")
+        page.page.wait_for_selector(".hb-live-label", timeout=20000)
+        page.page.wait_for_timeout(300)
+        r = page.page.evaluate(DEAD_CONTROLS_JS)
+        assert r["usable"] == 0 and r["dead"] >= 5 and r["labels"] == 1, r
+        assert r["overlaps"] == 0 and r["narrow"] == 0 and r["cut"] == [], r
+        assert "live in the classroom app" in page.page.locator(".hb-live-label").inner_text()
+        # the explorer is not touched: its slider still switches the image
+        ex = page.page.locator(".hb-explorer").first
+        before = _state(ex)
+        ex.locator(".noUi-handle").first.focus()
+        page.page.keyboard.press("ArrowLeft")
+        page.page.wait_for_function("(b) => document.querySelector('.hb-explorer .hb-stack img').src !== b", arg=before[0],
+                                    timeout=10000)
+        assert page.errors == []
+    finally:
+        page.close()
