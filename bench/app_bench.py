@@ -184,8 +184,8 @@ def main() -> int:
         with open(log_path, "w+") as log:
             proc, url = start_app(app_dir, template, log)
             try:
-                filled = wait_for_pools(log_path, len(names) + 1)
-                print(f"pre-heated pools filled {filled:.0f} s after start ({len(names)} chapters + landing page)")
+                filled = wait_for_pools(log_path, len(names))
+                print(f"pre-heated pools filled {filled:.0f} s after start ({len(names)} chapters)")
                 for r in asyncio.run(_warm_all(url, names)):
                     if "error" in r:
                         print(f"{r['chapter']:28s} FAILED: {r['error']}")

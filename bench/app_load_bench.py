@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
         with open(log_path, "w+") as log:
             proc, url = app_bench.start_app(app_dir, template, log, pool=args.pool)
             try:
-                filled = app_bench.wait_for_pools(log_path, len(names) + 1)
+                filled = app_bench.wait_for_pools(log_path, len(names))
                 idle = app_bench.kernels(proc)
                 print(f"pools of {args.pool} filled in {filled:.0f} s: {len(idle)} kernels, "
                       f"{sum(r for _, r in idle) / MiB:.0f} MiB in all before any student")
@@ -83,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"{sum(rss) / MiB:.0f} MiB in all")
                 time.sleep(90)
                 after = app_bench.kernels(proc)
-                pools = (len(names) + 1) * args.pool
+                pools = len(names) * args.pool
                 print(f"90 s after the tabs closed: {len(after)} kernels running, the full pools hold {pools}: "
                       f"{max(0, len(after) - pools)} students' kernels left")
             finally:

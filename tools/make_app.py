@@ -11,8 +11,8 @@ For each chapter ``notebooks/NN-name.ipynb`` it writes ``<out>/NN-name.ipynb`` h
   first paragraph of the view function's docstring), then the view's cell with any earlier cells
   that define names it uses.
 
-It also writes ``<out>/index.ipynb``, the landing page that lists the chapters, and the app's Voilà
-template into ``<template-out>`` (``tools/app_template`` with the book's theme variables, copied from
+It also writes the app's Voilà template into ``<template-out>``, with the landing page that lists the
+chapters (served at ``/``, no kernel) (``tools/app_template`` with the book's theme variables, copied from
 the installed pydata-sphinx-theme CSS that the book uses, and ``book/static/handbook-controls.css``).
 
 Voilà then executes only that: opening a chapter runs its imports and builds its views.
@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import ast
+import html
 import importlib
 import inspect
 import json
@@ -317,19 +318,33 @@ def build_app_notebook(nb: dict, chapter: str) -> dict:
     return {"cells": kept, "metadata": nb.get("metadata", {}), "nbformat": 4, "nbformat_minor": 5}
 
 
-def landing_notebook(chapters: list[tuple[str, str, int]]) -> dict:
-    """The app's first page: what it is and a link to every chapter (file name, title, live views)."""
-    items = "\n".join(f"{n}. [{title}]({name}) — {views} live view{'s' if views > 1 else ''}"
-                      for n, (name, title, views) in enumerate(chapters, 1))
-    text = ("# Electromagnetic active suspensions — the classroom app\n\n"
-            "Each chapter of the handbook with its live views: every slider, box and menu recomputes through "
-            "the `suspension` package on a kernel of its own. The full text, figures and exercises are in the "
-            "book.\n\n"
-            f"<div class='hb-app-chapters'>\n\n{items}\n\n</div>\n\n"
-            "A chapter opens on a kernel that has already run it. Closing its tab frees that kernel.")
-    return {"cells": [{"cell_type": "markdown", "id": "app00", "metadata": {}, "source": text}],
-            "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}},
-            "nbformat": 4, "nbformat_minor": 5}
+def landing_page(chapters: list[tuple[str, str, int]], css: str) -> str:
+    """The app's first page, served at ``/`` (Voilà's folder listing, ``tree-lab.html``): what it is and a
+    link to every chapter (file name, title, number of live views). Plain HTML in the book's look: it
+    needs no kernel."""
+    items = "\n".join(f'  <li><a href="{{{{ base_url }}}}voila/render/{name}">{html.escape(title)}</a> — '
+                      f"{views} live view{'s' if views > 1 else ''}</li>" for name, title, views in chapters)
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+<title>Electromagnetic active suspensions — the classroom app</title>
+<style>
+{{% raw %}}{css}{{% endraw %}}
+body {{ margin: 0; }}
+main {{ max-width: 980px; margin: 0 auto; padding: 1.2rem 2rem 3rem; }}
+h1 {{ font-size: var(--pst-font-size-h1); font-weight: var(--pst-font-weight-heading); line-height: 1.2; margin: 0.4em 0 0.5em; }}
+a {{ color: var(--pst-color-link); }}
+@media (max-width: 600px) {{ main {{ padding: 0.6rem 0.9rem 2rem; }} h1 {{ font-size: 1.55rem; }} }}
+</style></head>
+<body><main>
+<h1>Electromagnetic active suspensions — the classroom app</h1>
+<p>Each chapter of the handbook with its live views: every slider, box and menu recomputes through the
+<code>suspension</code> package on a kernel of its own. The full text, figures and exercises are in the book.</p>
+<ol class="hb-app-chapters">
+{items}
+</ol>
+<p>A chapter opens on a kernel that has already run it; closing its tab frees that kernel.</p>
+</main></body></html>
+"""
 
 
 def _theme_variables() -> str:
@@ -349,8 +364,8 @@ def _theme_variables() -> str:
     return f"/* copied by tools/make_app.py from pydata-sphinx-theme {pydata_sphinx_theme.__version__} */\n:root {{\n  {body};\n}}\n"
 
 
-def write_template(out: Path) -> Path:
-    """The app's Voilà template folder (``JUPYTER_PATH`` for Voilà), with its static files."""
+def write_template(out: Path, chapters: list[tuple[str, str, int]]) -> Path:
+    """The app's Voilà template folder (``JUPYTER_PATH`` for Voilà): its static files and its landing page."""
     src = ROOT / "tools" / "app_template" / "voila"
     if out.exists():
         shutil.rmtree(out)
@@ -360,6 +375,10 @@ def write_template(out: Path) -> Path:
     (static / "theme-vars.css").write_text(_theme_variables(), encoding="utf-8")
     shutil.copy(ROOT / "book" / "static" / "handbook-controls.css", static / "handbook-controls.css")
     shutil.copy(ROOT / "tools" / "app_template" / "handbook-app.css", static / "handbook-app.css")
+    landing = landing_page(chapters, (static / "theme-vars.css").read_text(encoding="utf-8")
+                           + (static / "handbook-app.css").read_text(encoding="utf-8"))
+    for name in ("tree-lab.html", "tree.html"):   # Voilà's folder listing, lab and classic
+        (out / "voila" / "templates" / "handbook" / name).write_text(landing, encoding="utf-8")
     return out
 
 
@@ -383,9 +402,7 @@ def main(argv: list[str] | None = None) -> int:
         title = app["cells"][0]["source"].splitlines()[0].lstrip("# ").strip()
         chapters.append((p.name, title, views))
         print(f"{p.name}: {views} live view(s) -> {args.out / p.name}")
-    (args.out / "index.ipynb").write_text(json.dumps(landing_notebook(chapters), indent=1, ensure_ascii=False) + "\n",
-                                          encoding="utf-8")
-    print(f"landing page -> {args.out / 'index.ipynb'}; template -> {write_template(args.template_out)}")
+    print(f"template and landing page -> {write_template(args.template_out, chapters)}")
     return 0
 
 

@@ -43,10 +43,10 @@ def app(tmp_path_factory):
 def test_app_notebooks_are_plain_and_explain_every_view(app):
     app_dir = app[0]
     nbs = sorted(app_dir.glob("[0-9]*.ipynb"))
-    assert len(nbs) >= 5 and (app_dir / "index.ipynb").exists()
-    landing = "".join(c["source"] for c in json.loads((app_dir / "index.ipynb").read_text())["cells"])
+    landing = (app_dir.parent / "app_template" / "voila" / "templates" / "handbook" / "tree-lab.html").read_text()
+    assert len(nbs) >= 5
     for nb in nbs:
-        assert f"]({nb.name})" in landing, f"the landing page does not list {nb.name}"
+        assert f"voila/render/{nb.name}\"" in landing, f"the landing page does not list {nb.name}"
         cells = json.loads(nb.read_text(encoding="utf-8"))["cells"]
         text = "\n".join(c["source"] for c in cells if c["cell_type"] == "markdown")
         assert "{cite" not in text and "{numref" not in text and "{glue" not in text and ":::" not in text
@@ -99,7 +99,7 @@ def test_a_chapter_opens_warm_within_limit(app):
     from playwright.async_api import async_playwright
 
     app_dir, url, proc, log_path = app
-    app_bench.wait_for_pools(log_path, 2 * len(list(app_dir.glob("*.ipynb"))) - 4)  # refilled after the class
+    app_bench.wait_for_pools(log_path, len(list(app_dir.glob("*.ipynb"))) + 4)  # refilled after the class
 
     async def run():
         async with async_playwright() as p:

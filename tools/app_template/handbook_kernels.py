@@ -52,12 +52,15 @@ class HandbookKernelManager(AsyncMappingKernelManager):
                         ids.add(kid)
         return ids
 
+    def notify_connect(self, kernel_id: str) -> None:
+        """A page's websocket connected: from now on the kernel is culled once it has no page left."""
+        super().notify_connect(kernel_id)
+        self._seen_connected.add(kernel_id)
+
     async def cull_kernel_if_idle(self, kernel_id: str) -> None:
         if kernel_id in self.pooled_kernel_ids():
             return
-        if self._kernel_connections.get(kernel_id, 0):
-            self._seen_connected.add(kernel_id)
-        elif kernel_id not in self._seen_connected:
+        if kernel_id not in self._seen_connected:
             started = self._started_at.get(kernel_id, 0.0)
             if time.monotonic() - started < self.connect_grace:
                 return
