@@ -7,7 +7,7 @@ import numpy as np
 from scipy import signal
 
 from ..vehicle.comfort import FDP_DURATIONS_H, ISO2631_1_TABLE, boundary, weighting_gain, weighting_sos
-from ..vehicle.road import ISO8608_CLASSES, RandomRoad, iso8608_psd
+from ..vehicle.road import ISO8608_CLASSES, RandomRoad, band_psd, iso8608_psd
 from . import style
 
 
@@ -76,8 +76,6 @@ def plot_boundaries(points: dict | None = None, kind: str = "reduced-comfort", a
 
 def plot_psd_check(road: RandomRoad, ax: plt.Axes | None = None) -> plt.Axes:
     """One-third-octave PSD of one generated profile period against the ISO 8608 class lines."""
-    from ..vehicle.road import band_psd
-
     if ax is None:
         _, ax = style.figure(size="wide")
     c, g, ref = band_psd(road)

@@ -6,12 +6,15 @@ in T, fields in kA/m, forces in N. Flux plots outline the magnet, pole (or rod),
 
 from __future__ import annotations
 
+import html
+
 import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 from matplotlib.patches import Patch, Rectangle
 
 from ..machine.fem import AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, MAGNET, POLE, ROD, Solution
+from ..machine.magnets import MU0, grade, intrinsic_polarization, working_point
 from . import style
 
 OUTLINE = {"magnet": "#D55E00", "steel": "#CC79A7", "coil": "#56B4E9", "armature": "#F0E442"}
@@ -133,7 +136,6 @@ def plot_regions(solution: Solution, ax: plt.Axes | None = None, legend: bool = 
 
 def plot_grades(names: list[str], t_min: float = -40.0, t_max: float = 220.0, axes=None):
     """Remanence (T) and intrinsic coercivity (kA/m) of some grades against temperature (°C), up to their ``T_max``."""
-    from ..machine.magnets import grade
 
     if axes is None:
         _, axes = style.figure(1, 2, size="row2")
@@ -156,7 +158,6 @@ def plot_grades(names: list[str], t_min: float = -40.0, t_max: float = 220.0, ax
 def plot_working_points(name: str, permeance_coefficient: float, temperatures: list[float],
                         opposing_field: float = 0.0, ax: plt.Axes | None = None) -> plt.Axes:
     """Second-quadrant B–H (T, kA/m): recoil lines, the intrinsic curve's knee and the load line at several temperatures."""
-    from ..machine.magnets import MU0, grade, intrinsic_polarization, working_point
 
     g = grade(name)
     if ax is None:
@@ -221,7 +222,6 @@ def plot_demagnetization(rows: list[dict], ax: plt.Axes | None = None) -> plt.Ax
 
 def fea_figure(solution: Solution, quantities: dict, demag=None):
     """The FEA view's figure (flux plot) and its HTML table of numbers (for the live and precomputed explorers)."""
-    import html
 
     fig, ax = style.figure(size=(4.6, 6.4))
     plot_flux(solution, ax, legend=True)

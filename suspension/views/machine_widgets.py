@@ -19,6 +19,7 @@ from ..machine.sizing import size_actuator
 from . import style
 from .controls import columns, guarded, slider
 from .fem_plots import fea_figure
+from .static import Axis, precomputed_explorer
 
 
 def design_table(design) -> pd.DataFrame:
@@ -115,8 +116,6 @@ def render_sizing(outer_diameter: float, force: float):
 
 def sizing_static() -> w.Widget:
     """Precomputed sizing explorer over outer diameter × force (static site, no kernel)."""
-    from .static import Axis, precomputed_explorer
-
     return precomputed_explorer(
         render_sizing,
         [Axis("outer_diameter", "d3 (mm)", [80, 95, 110, 125, 140], 110, "{:.0f}"),
@@ -140,8 +139,6 @@ def render_fea(ampere_turns: float, temperature: float, outer_diameter: float = 
 
 def fea_static() -> w.Widget:
     """Precomputed FEA explorer over coil current × magnet temperature (static site, no kernel)."""
-    from .static import Axis, precomputed_explorer
-
     state = {"last": None}
 
     def render(ampere_turns, temperature):

@@ -9,8 +9,9 @@ import numpy as np
 import pandas as pd
 
 from .. import paper
-from ..vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, state_space
-from ..vehicle.requirements import WINDOWS, ActuatorRequirements, window_sweep
+from ..vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, modes, state_space, uncoupled_frequencies
+from ..vehicle.requirements import (WINDOWS, ActuatorRequirements, actuator_requirements, design_envelope,
+                                    requirements_for, window_sweep)
 from ..vehicle.response import Response, frequency_response
 from ..vehicle.road import Road
 from . import style
@@ -198,7 +199,6 @@ def comparison_frame(rows: list[dict]) -> pd.DataFrame:
 
 def modes_frame(params: QuarterCar = TABLE_I) -> pd.DataFrame:
     """Paper eqs (7)–(8) beside the coupled modes of each suspension (Hz, damping ratio)."""
-    from ..vehicle.quarter_car import modes, uncoupled_frequencies
 
     fs, fu = uncoupled_frequencies(params)
     rows = [{"model": "uncoupled, paper eqs (7)–(8)", "body f_n (Hz)": f"{fs:.3f}", "body ζ (–)": "—",
@@ -215,7 +215,6 @@ def modes_frame(params: QuarterCar = TABLE_I) -> pd.DataFrame:
 
 def compare_requirements(responses: dict[str, Response]) -> pd.DataFrame:
     """Requirements of several runs side by side, in the paper's units."""
-    from ..vehicle.requirements import actuator_requirements
 
     cols = {}
     for label, resp in responses.items():
@@ -228,7 +227,6 @@ def compare_requirements(responses: dict[str, Response]) -> pd.DataFrame:
 
 def envelope_frame(window: str = "start-up") -> pd.DataFrame:
     """Table IV beside the worst case of the three Table III runs."""
-    from ..vehicle.requirements import design_envelope
 
     env = design_envelope(window)
     rows = [
@@ -245,7 +243,6 @@ def envelope_frame(window: str = "start-up") -> pd.DataFrame:
 
 def windows_frame(road: Road, published: dict[str, float] | None = None) -> pd.DataFrame:
     """Requirements of ``road`` in the start-up and steady-state windows side by side."""
-    from ..vehicle.requirements import requirements_for
 
     frames = {w: requirements_frame(requirements_for(road, w), published) for w in WINDOWS}
     first = frames[WINDOWS[0]]

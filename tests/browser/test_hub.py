@@ -7,10 +7,10 @@ from __future__ import annotations
 import importlib.util
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import time
+import urllib.request
 from pathlib import Path
 
 import pytest
@@ -49,13 +49,16 @@ def hub(tmp_path_factory):
                              f"--ConfigurableHTTPProxy.api_url=http://127.0.0.1:{app_bench.free_port()}"],
                             cwd=where, env=env, stdout=log, stderr=subprocess.STDOUT)
     try:
-        deadline = time.time() + 90
+        # the proxy listens first; the hub is ready once its login page is served through it
+        deadline = time.time() + 120
         while time.time() < deadline:
             try:
-                with socket.create_connection(("127.0.0.1", port), timeout=1):
-                    break
+                with urllib.request.urlopen(f"http://127.0.0.1:{port}/hub/login", timeout=5) as r:
+                    if r.status == 200:
+                        break
             except OSError:
-                time.sleep(0.5)
+                pass
+            time.sleep(1.0)
         else:
             raise RuntimeError("JupyterHub did not start")
         yield f"http://127.0.0.1:{port}", log
