@@ -12,7 +12,7 @@ HTML    := _build/html/index.html
 JB      := MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter-book build . -W -n --keep-going
 
 .PHONY: help setup book pdf test test-fast test-package test-notebooks record test-book test-browser lint typecheck \
-        lab app app-notebooks reproduce bench clean
+        lab app app-notebooks hub reproduce bench clean
 
 help:
 	@echo "make book       build the handbook (sets up .venv and assets first) and print where to open it"
@@ -22,6 +22,7 @@ help:
 	@echo "make typecheck  mypy over the physics subpackages (configuration in pyproject.toml)"
 	@echo "make lab        JupyterLab on http://127.0.0.1:8888 (headless, works as root; open the printed URL)"
 	@echo "make app        the classroom app: every chapter's live views with Voilà on http://127.0.0.1:8866"
+	@echo "make hub        the app through JupyterHub, one server per user (jupyterhub_config.py)"
 	@echo "make pdf        the whole book as one PDF, _build/html/handbook.pdf (Chromium prints the built pages)"
 	@echo "make reproduce  print the paper's numbers beside ours"
 	@echo "make bench      print the benchmark figures (no pass/fail)"
@@ -106,19 +107,36 @@ LAB_FLAGS ?= --no-browser --allow-root --ServerApp.ip=127.0.0.1 --ServerApp.port
 lab: setup
 	$(BIN)/jupyter lab notebooks $(LAB_FLAGS)
 
-# The classroom app: only the chapters' live views and the text that explains them (tools/make_app.py
-# writes them to _build/app), the Voilà template without CDN requests (tools/app_template), idle
-# kernels culled after 10 min, and this machine only.
-APP_DIR   := _build/app
-APP_FLAGS ?= --no-browser --port=8866 --Voila.ip=127.0.0.1 --template=handbook \
-             --MappingKernelManager.cull_idle_timeout=600 --MappingKernelManager.cull_interval=60 \
-             --MappingKernelManager.cull_connected=True
+# The classroom app: only the chapters' live views and the text that explains them, a landing page
+# (tools/make_app.py writes them to _build/app, and the Voilà template in the book's look to
+# _build/app_template). Pre-heated kernels: APP_POOL kernels per chapter have already run it, so a
+# page is ready at once. A closed tab frees its kernel (Voilà's shutdown beacon; a kernel with no open
+# page is also culled after 60 s idle), an open page's kernel is never culled, and pooled kernels are
+# never culled (tools/app_template/handbook_kernels.py). This machine only unless APP_IP says
+# otherwise; set APP_TOKEN to require a token (README, "Serving a class").
+APP_DIR      := _build/app
+APP_TEMPLATE := _build/app_template
+APP_IP    ?= 127.0.0.1
+APP_PORT  ?= 8866
+APP_POOL  ?= 1
+APP_TOKEN ?=
+APP_FLAGS ?= --no-browser --port=$(APP_PORT) --Voila.ip=$(APP_IP) --template=handbook \
+             $(if $(APP_TOKEN),--Voila.token=$(APP_TOKEN)) \
+             --VoilaConfiguration.preheat_kernel=True --VoilaConfiguration.default_pool_size=$(APP_POOL) \
+             --VoilaConfiguration.multi_kernel_manager_class=handbook_kernels.HandbookKernelManager \
+             --MappingKernelManager.cull_idle_timeout=60 --MappingKernelManager.cull_interval=15 \
+             --MappingKernelManager.cull_connected=False
 app-notebooks: setup
-	$(PY) tools/make_app.py --out $(APP_DIR)
+	$(PY) tools/make_app.py --out $(APP_DIR) --template-out $(APP_TEMPLATE)
 
 app: app-notebooks
-	JUPYTER_PATH=$(CURDIR)/tools/app_template MPLBACKEND=module://matplotlib_inline.backend_inline \
-	  $(BIN)/voila $(APP_DIR) $(APP_FLAGS)
+	JUPYTER_PATH=$(CURDIR)/$(APP_TEMPLATE) PYTHONPATH=$(CURDIR)/tools/app_template:$(CURDIR) \
+	  MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/voila $(APP_DIR) $(APP_FLAGS)
+
+# JupyterHub for a class beyond one machine: every user gets the app as Voilà pages in a server of their
+# own (jupyterhub_config.py: dummy authenticator and local processes on 127.0.0.1 as written)
+hub: app-notebooks
+	PATH=$(CURDIR)/node_modules/.bin:$(CURDIR)/$(BIN):$$PATH $(BIN)/jupyterhub -f jupyterhub_config.py
 
 # One PDF of the whole book, printed from the built pages by the tests' Chromium (no TeX needed)
 pdf: $(HTML)

@@ -92,9 +92,11 @@ sphinx:
     # Served from the site itself (see `make vendor`); never from a CDN.
     html_static_path: ["_vendor", "book/static"]
     # book/static: readouts, phone layout and the navigation-toggle fix (handbook.js); search snippets
-    # without code or LaTeX (handbook-search.js, search page only, added by book/_ext/site.py)
-    html_css_files: [handbook.css]
-    html_js_files: [handbook.js]
+    # without code or LaTeX (handbook-search.js, search page only, added by book/_ext/site.py);
+    # widget controls: slider and number box side by side at any width, and every control that needs a
+    # kernel disabled and labelled on the static pages (handbook-controls.css/.js)
+    html_css_files: [handbook.css, handbook-controls.css]
+    html_js_files: [handbook.js, handbook-controls.js]
     mathjax_path: mathjax/tex-chtml.js
     # MathJax 4: a display equation wider than its column breaks over lines, and inline formulas wrap
     # with the text, at any width from a 320 px phone up (MathJax 3 had no line breaking); its font
