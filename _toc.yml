@@ -11,6 +11,8 @@ parts:
       - file: notebooks/05-comfort
       - file: notebooks/06-cooling
       - file: notebooks/07-control
+      - file: notebooks/08-corner
+      - file: notebooks/09-whole-car
   - caption: Back matter
     chapters:
       - file: book/errata

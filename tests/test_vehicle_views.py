@@ -12,7 +12,8 @@ from PIL import Image
 matplotlib.use("Agg")
 
 from suspension import TABLE_I, paper, table_ii_road  # noqa: E402
-from suspension.vehicle.requirements import paper_rows, requirements_for  # noqa: E402
+from suspension.report.vehicle import requirements_rows  # noqa: E402
+from suspension.vehicle.requirements import requirements_for  # noqa: E402
 from suspension.views import quarter_car_plots as plots  # noqa: E402
 from suspension.views.controls import find_sliders  # noqa: E402
 from suspension.views.vehicle_widgets import ride_explorer, requirements_explorer, transmissibility_explorer  # noqa: E402
@@ -65,7 +66,7 @@ def text_of(frame) -> str:
 @pytest.mark.parametrize("frame", [
     lambda: plots.requirements_frame(requirements_for(table_ii_road()), paper.TABLE_II),
     lambda: plots.windows_frame(table_ii_road(), paper.TABLE_II),
-    lambda: plots.comparison_frame(paper_rows()),
+    lambda: plots.comparison_frame(requirements_rows()),
     lambda: plots.envelope_frame(),
     lambda: plots.modes_frame(),
 ])
@@ -77,7 +78,7 @@ def test_tables_are_readable(frame):
 
 
 def test_comparison_frame_shows_basis():
-    text = plots.comparison_frame(paper_rows()).to_string()
+    text = plots.comparison_frame(requirements_rows()).to_string()
     assert "fitted" in text and "predicted" in text
 
 

@@ -13,7 +13,7 @@ import matplotlib.tri as mtri
 import numpy as np
 from matplotlib.patches import Patch, Rectangle
 
-from ..machine.fem import AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, MAGNET, POLE, ROD, Solution
+from ..machine.fea import AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, MAGNET, POLE, ROD, Solution
 from ..machine.magnets import MU0, grade, intrinsic_polarization, working_point
 from . import style
 

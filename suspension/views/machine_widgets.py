@@ -12,8 +12,7 @@ import pandas as pd
 from IPython.display import display
 
 from .. import paper
-from ..machine.actuator_fea import COARSE_H, custom_model, table_v_quantities
-from ..machine.fem import demagnetization, solve
+from ..machine.fea import COARSE_H, custom_model, demagnetization, solve, table_v_quantities
 from ..machine.magnets import catalogue, grade, working_point
 from ..machine.sizing import size_actuator
 from . import style
