@@ -22,8 +22,8 @@ def main(repeats: int = 2) -> None:
     import control as ct
 
     print(f"import control                    {time.perf_counter() - t0:6.2f} s")
-    from suspension.system import control as C
     from suspension.report import control as R
+    from suspension.system import control as C
     from suspension.system import control_benchmark as cb
     from suspension.system.control_hinf import closed_loop_norm, generalized_plant, synthesize
 

@@ -23,9 +23,9 @@ import time
 import numpy as np
 
 from suspension import table_ii_road, table_iii_road
-from suspension.system.closed_loop import simulate_loop, simulate_loop_fixed_step
 from suspension.drive.converter import max_switching_frequency
 from suspension.rig.workbench import phase_inductance_fea, simulate_rig
+from suspension.system.closed_loop import simulate_loop, simulate_loop_fixed_step
 
 
 def timed(fn):

@@ -17,8 +17,8 @@ import time
 import pandas as pd
 
 from suspension.machine import design as dz
-from suspension.machine.thermal import COOLINGS
 from suspension.machine.design_topology import TOPOLOGIES
+from suspension.machine.thermal import COOLINGS
 
 
 def report(study: dict, label: str, wall: float) -> None:

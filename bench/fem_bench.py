@@ -18,16 +18,24 @@ the venv's kernel, inside a real kernel.
 
 from __future__ import annotations
 
-from dataclasses import replace
 import statistics
 import time
+from dataclasses import replace
 
 import numpy as np
 from scipy.sparse import coo_matrix
 from skfem import Basis, ElementTriP0, ElementTriP2, MeshTri
 
-from suspension.machine.fea import (COARSE_H, CONVERGED_H, clear_cache, coil_current_density, laplace_lu_seconds,
-                                    newton, solve, table_v_model)
+from suspension.machine.fea import (
+    COARSE_H,
+    CONVERGED_H,
+    clear_cache,
+    coil_current_density,
+    laplace_lu_seconds,
+    newton,
+    solve,
+    table_v_model,
+)
 from suspension.machine.fea.forms import FormProblem
 from suspension.machine.fea.pitch import ARMATURE, MAGNET, POLE, ROD, _easy_axis, _lines, _regions
 from suspension.machine.magnets import MU0
@@ -139,6 +147,7 @@ def main() -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     from suspension.views.machine_widgets import render_fea
     _, _, s = render_fea(1226.0, 20.0)
     times = []

@@ -25,9 +25,9 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=64)
     a = ap.parse_args()
 
+    from suspension.report.system import system_rows
     from suspension.system import codesign
     from suspension.system.corner import Corner, evaluate
-    from suspension.report.system import system_rows
 
     t0 = time.perf_counter()
     evaluate(Corner(design="forced-air", controller="skyhook"), "C", 72)

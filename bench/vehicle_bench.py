@@ -14,7 +14,6 @@
 
 from __future__ import annotations
 
-import statistics
 import sys
 import time
 

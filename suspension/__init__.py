@@ -6,9 +6,9 @@ Technol. 55(1), 2006. All quantities are SI unless a name says otherwise.
 """
 
 from .vehicle.quarter_car import TABLE_I, QuarterCar, StateSpace, modes, state_space, uncoupled_frequencies
+from .vehicle.requirements import ActuatorRequirements, actuator_requirements, paper_run, requirements_for
 from .vehicle.response import Response, frequency_response, from_rest, respond, simulate, steady_state
 from .vehicle.road import Sine, SumOfSines, table_ii_road, table_iii_road
-from .vehicle.requirements import ActuatorRequirements, actuator_requirements, paper_run, requirements_for
 
 __all__ = [
     "TABLE_I", "QuarterCar", "StateSpace", "modes", "state_space", "uncoupled_frequencies",

@@ -5,7 +5,7 @@ offending parameter (and never a NaN further down)."""
 from __future__ import annotations
 
 import math
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 

@@ -6,10 +6,24 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from suspension.vehicle.comfort import (ISO2631_1_TABLE, boundary, comfort_reaction, crest_factor, exposure_time,
-                                fit_boundary_level, frequency_allowance, mtvv, rms, running_rms, vdv, weight,
-                                weighted_rms_spectral, weighting_gain, weighting_sos)
 from suspension.report.vehicle import coverage_frame
+from suspension.vehicle.comfort import (
+    ISO2631_1_TABLE,
+    boundary,
+    comfort_reaction,
+    crest_factor,
+    exposure_time,
+    fit_boundary_level,
+    frequency_allowance,
+    mtvv,
+    rms,
+    running_rms,
+    vdv,
+    weight,
+    weighted_rms_spectral,
+    weighting_gain,
+    weighting_sos,
+)
 from suspension.vehicle.ride import carpet, requirement_sweep, ride_metrics, synthesize, table_iii_exposures
 from suspension.vehicle.road import ISO8608_CLASSES, band_psd, iso8608_psd, iso8608_road
 
@@ -124,8 +138,8 @@ def test_ride_metrics_scale_with_road_class_and_phasor_rms():
     assert b["rms_power"] == pytest.approx(4 * a["rms_power"], rel=1e-9)
     road = iso8608_road("C", 20.0)
     m = ride_metrics(road=road)
-    from suspension.vehicle.ride import phasors
     from suspension import TABLE_I
+    from suspension.vehicle.ride import phasors
     t, f = synthesize(road, phasors(TABLE_I, "electromagnetic", road, ("force",))["force"])
     assert m["rms_force"] == pytest.approx(rms(f), rel=1e-9)   # Parseval
 

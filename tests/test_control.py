@@ -15,13 +15,20 @@ import pytest
 import scipy.linalg as sla
 
 from suspension.__main__ import COMMANDS
-from suspension.system import control as C
-from suspension.report import control as R
-from suspension.system.control_energy import Drive, drive_power, hysteresis_frequency
 from suspension.drive.budget import current_loop_bandwidth_rad_s
-from suspension.system.control_laws import (MEASUREMENTS, Controller, closed_loop,
-                                             frequency_responses, groundhook, hybrid, is_stable, passive, skyhook,
-                                             static_law)
+from suspension.report import control as R
+from suspension.system import control as C
+from suspension.system.control_energy import Drive, drive_power, hysteresis_frequency
+from suspension.system.control_laws import (
+    closed_loop,
+    frequency_responses,
+    groundhook,
+    hybrid,
+    is_stable,
+    passive,
+    skyhook,
+    static_law,
+)
 from suspension.system.control_lqr import LQRWeights, cost_matrices, design_model, expected_cost, lqr, lqr_design
 from suspension.vehicle.quarter_car import TABLE_I, invariant_point, state_space
 from suspension.vehicle.road import ISO8608_CLASSES, ISO8608_N0, iso8608_road
@@ -208,6 +215,7 @@ def test_benchmark_plant_is_the_mathworks_qcar():
     """Our benchmark car (quarter_car 'passive' + the 1/(s/60+1) actuator in kN) against the example's
     matrices typed from its text, through python-control."""
     import control as ct
+
     from suspension.system import control_benchmark as cb
     from suspension.system.control_hinf import inner_plant
 
@@ -233,6 +241,7 @@ def test_benchmark_plant_is_the_mathworks_qcar():
 def test_our_closed_loop_matches_python_control_feedback():
     """closed_loop() (our matrix assembly) against python-control's interconnection of the same car and K."""
     import control as ct
+
     from suspension.system import control_benchmark as cb
     from suspension.system.control_hinf import inner_plant
 
@@ -261,6 +270,7 @@ def test_handling_design_cuts_deflection_and_comfort_design_cuts_body_accelerati
 
 def test_bump_response_is_exact_against_python_control_simulation():
     import control as ct
+
     from suspension.system import control_benchmark as cb
 
     ss = cb.closed(0.5)
@@ -336,8 +346,8 @@ def test_drive_power_balance():
 def test_drive_power_against_event_driven_closed_loop():
     """Mean bridge power of our phasor + drive model against the event-driven hysteresis loop of
     suspension.system.closed_loop (skyhook, lossless switches) over whole road periods in steady state."""
-    from suspension.system.closed_loop import simulate_loop
     from suspension.drive.converter import HysteresisBridge, TwoPhaseActuator
+    from suspension.system.closed_loop import simulate_loop
     from suspension.vehicle.response import steady_state
     from suspension.vehicle.road import SumOfSines
 

@@ -4,10 +4,11 @@ give finite numbers; invalid ones raise a ValueError naming the parameter."""
 import math
 
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from suspension.system import control as C
 from suspension.report import control as R
+from suspension.system import control as C
 from suspension.system.control_laws import closed_loop, hybrid, is_stable, skyhook
 from suspension.system.control_lqr import LQRWeights, lqr
 from suspension.vehicle.quarter_car import TABLE_I

@@ -6,10 +6,18 @@ import numpy as np
 import pytest
 
 from suspension import paper_run, table_ii_road, table_iii_road
+from suspension.drive.converter import (
+    HysteresisBridge,
+    TwoPhaseActuator,
+    electrical_angle,
+    lvdt_deflection,
+    max_switching_frequency,
+    phase_references,
+    simulate_drive,
+    simulate_fixed_step,
+    switching_frequency,
+)
 from suspension.system.closed_loop import compare_with_ideal, simulate_loop, simulate_loop_fixed_step
-from suspension.drive.converter import (HysteresisBridge, TwoPhaseActuator, electrical_angle, lvdt_deflection,
-                                  max_switching_frequency, phase_references, simulate_drive, simulate_fixed_step,
-                                  switching_frequency)
 
 ACT = TwoPhaseActuator.from_design()
 

@@ -257,8 +257,8 @@ def test_duty_view_never_shows_nan(kw):
 def test_duty_view_refuses_bad_input_with_a_message():
     import ipywidgets as w
 
-    from suspension.views.cooling_widgets import duty_explorer
     from suspension.views.controls import find_sliders
+    from suspension.views.cooling_widgets import duty_explorer
 
     view = duty_explorer()
     sliders = find_sliders(view)

@@ -2,13 +2,17 @@
 
 import math
 
-import numpy as np
 import pytest
 from scipy.optimize import brentq
 
 from suspension import TABLE_I
-from suspension.drive.budget import (current_bandwidth_hz, current_loop_bandwidth_rad_s, ripple_body_acceleration,
-                                     ripple_force_amplitude, voltage_budget)
+from suspension.drive.budget import (
+    current_bandwidth_hz,
+    current_loop_bandwidth_rad_s,
+    ripple_body_acceleration,
+    ripple_force_amplitude,
+    voltage_budget,
+)
 from suspension.drive.converter import HysteresisBridge, TwoPhaseActuator, simulate_drive
 from suspension.drive.losses import DEVICES
 

@@ -6,13 +6,22 @@ import time
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from suspension import table_iii_road
-from suspension.system.closed_loop import simulate_loop
-from suspension.drive.converter import (HysteresisBridge, TwoPhaseActuator, electrical_angle, max_switching_frequency,
-                                        phase_references, simulate_drive, simulate_fixed_step, switching_frequency)
+from suspension.drive.converter import (
+    HysteresisBridge,
+    TwoPhaseActuator,
+    electrical_angle,
+    max_switching_frequency,
+    phase_references,
+    simulate_drive,
+    simulate_fixed_step,
+    switching_frequency,
+)
 from suspension.drive.losses import DEVICES, bridge_loss
+from suspension.system.closed_loop import simulate_loop
 
 CAP_S = 10.0
 """CPU seconds one call may take (process time: robust to other load on a shared machine)."""

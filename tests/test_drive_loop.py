@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from suspension import table_ii_road, table_iii_road
-from suspension.system.closed_loop import DCLink, simulate_loop, simulate_loop_fixed_step
 from suspension.drive.converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
 from suspension.drive.losses import DEVICES
+from suspension.system.closed_loop import DCLink, simulate_loop, simulate_loop_fixed_step
 
 ACT = TwoPhaseActuator.from_design()
 F25 = max_switching_frequency(50.0, 0.5, ACT.inductance)

@@ -1,6 +1,5 @@
 """Bridge losses against hand calculations from the stated device data."""
 
-import math
 
 import numpy as np
 import pytest

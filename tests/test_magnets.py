@@ -1,13 +1,19 @@
 """Magnet catalogue, temperature dependence and working points."""
 
-import math
-
-import pytest
 
 import numpy as np
+import pytest
 
-from suspension.machine.magnets import (MU0, SQUARENESS, catalogue, grade, intrinsic_polarization, knee_width,
-                                        max_safe_temperature, working_point)
+from suspension.machine.magnets import (
+    MU0,
+    SQUARENESS,
+    catalogue,
+    grade,
+    intrinsic_polarization,
+    knee_width,
+    max_safe_temperature,
+    working_point,
+)
 
 
 def test_catalogue_covers_the_families():

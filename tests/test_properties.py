@@ -5,7 +5,8 @@ input is fuzzed separately in test_vehicle_fuzz.py."""
 import math
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from suspension import QuarterCar, Sine, SumOfSines, frequency_response, from_rest, modes, state_space, steady_state
 from suspension.vehicle.quarter_car import invariant_point

@@ -9,8 +9,15 @@ import numpy as np
 import pytest
 
 from suspension import paper
-from suspension.vehicle.requirements import (START_UP_DURATION, actuator_requirements, common_period, design_envelope,
-                                     paper_run, requirements_for, window_sweep)
+from suspension.vehicle.requirements import (
+    START_UP_DURATION,
+    actuator_requirements,
+    common_period,
+    design_envelope,
+    paper_run,
+    requirements_for,
+    window_sweep,
+)
 from suspension.vehicle.response import Response
 from suspension.vehicle.road import SumOfSines, table_ii_road, table_iii_road
 
@@ -47,8 +54,8 @@ def test_steady_state_rms_is_period_independent():
     """The RMS over one common period equals the closed form sum of component RMS² (orthogonality)."""
     road = table_iii_road(2)
     run = paper_run(road, "steady-state")
-    from suspension.vehicle.response import frequency_response
     from suspension.vehicle.quarter_car import state_space
+    from suspension.vehicle.response import frequency_response
     ss = state_space()
     amp = [c.amplitude * abs(frequency_response(ss, [c.frequency], "force")[0]) for c in road.components]
     assert actuator_requirements(run).rms_force == pytest.approx(math.sqrt(sum(a * a / 2 for a in amp)), rel=1e-6)

@@ -7,7 +7,6 @@ from scipy.integrate import solve_ivp
 from suspension import TABLE_I, Sine, SumOfSines, from_rest, respond, simulate, state_space, steady_state
 from suspension.vehicle.road import table_ii_road, table_iii_road
 
-
 ROAD = SumOfSines.of((0.035, 1.2), (0.0015, 9.0, 0.3))
 
 

@@ -7,7 +7,8 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from suspension.rig.workbench import COLUMNS, read_measurement, write_measurement
 

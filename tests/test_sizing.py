@@ -5,9 +5,22 @@ import math
 import pytest
 
 from suspension import paper
-from suspension.machine.sizing import (WINDING_FACTOR, armature_thickness, bore_diameter, copper_resistivity, force_constant, magnet_diameter,
-                               magnet_flux, pole_height, pole_wall_flux_density, poles_needed, prototype,
-                               size_actuator, table_v_design, winding_pair_force)
+from suspension.machine.sizing import (
+    WINDING_FACTOR,
+    armature_thickness,
+    bore_diameter,
+    copper_resistivity,
+    force_constant,
+    magnet_diameter,
+    magnet_flux,
+    pole_height,
+    pole_wall_flux_density,
+    poles_needed,
+    prototype,
+    size_actuator,
+    table_v_design,
+    winding_pair_force,
+)
 
 
 def test_hand_worked_100mm_design():
@@ -52,9 +65,8 @@ def test_force_and_force_constant():
 
 def test_fitted_gap_flux_density_against_the_fea():
     """B_g = 0.50 T was fitted to Table V's 148 N; the FEA of the same design gives k_w B̂_1 independently."""
-    from suspension.machine.fea import table_v_model
+    from suspension.machine.fea import solve, table_v_model
     from suspension.machine.fea.studies import coil_averaged_field, harmonic_force
-    from suspension.machine.fea import solve
 
     s = solve(table_v_model("axial"), 0.003)
     assert WINDING_FACTOR == pytest.approx(2 * math.sqrt(2) / math.pi)

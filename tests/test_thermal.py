@@ -9,9 +9,19 @@ from scipy.special import j0, j1, y0, y1
 
 from suspension.machine import thermal_materials as mat
 from suspension.machine.sizing import COPPER_TEMPERATURE_COEFFICIENT, prototype
-from suspension.machine.thermal import (COOLINGS, Cooling, ThermalGeometry, ThermalRunaway, copper_loss_at,
-                                        geometry_from_design, iron_loss_bound, shell_resistances, steady_state,
-                                        time_constants, transient)
+from suspension.machine.thermal import (
+    COOLINGS,
+    Cooling,
+    ThermalGeometry,
+    ThermalRunaway,
+    copper_loss_at,
+    geometry_from_design,
+    iron_loss_bound,
+    shell_resistances,
+    steady_state,
+    time_constants,
+    transient,
+)
 from suspension.machine.thermal_fea import compare, solve_conduction
 
 

@@ -9,10 +9,16 @@ from scipy.special import ndtr
 from suspension import TABLE_I, frequency_response, from_rest, state_space
 from suspension.vehicle.contact import lift_off, simulate_unilateral, static_load
 from suspension.vehicle.quarter_car import with_moving_mass
-from suspension.vehicle.ride import ride_metrics, synthesize, phasors
+from suspension.vehicle.ride import phasors, ride_metrics, synthesize
 from suspension.vehicle.road import iso8608_road
 from suspension.vehicle.road_statistics import coverage_speeds, peak_statistics
-from suspension.vehicle.sensing import IDEAL, SkyhookSensing, exact_frequency_response, sensed_ride_metrics, sensed_state_space
+from suspension.vehicle.sensing import (
+    IDEAL,
+    SkyhookSensing,
+    exact_frequency_response,
+    sensed_ride_metrics,
+    sensed_state_space,
+)
 
 
 def test_static_load():

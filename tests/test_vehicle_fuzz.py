@@ -13,10 +13,15 @@ from contextlib import contextmanager
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from suspension.vehicle import comfort, contact, quarter_car as qc, requirements as rq, response as rs, ride, road as rd
-from suspension.vehicle import road_statistics as stats, sensing
+from suspension.vehicle import comfort, contact, ride, sensing
+from suspension.vehicle import quarter_car as qc
+from suspension.vehicle import requirements as rq
+from suspension.vehicle import response as rs
+from suspension.vehicle import road as rd
+from suspension.vehicle import road_statistics as stats
 
 TIME_CAP_S = 10
 

@@ -12,8 +12,12 @@ from scipy.linalg import expm
 
 from suspension import TABLE_I, SumOfSines, frequency_response, from_rest, state_space, steady_state
 from suspension.vehicle.quarter_car import invariant_point, with_moving_mass
-from suspension.vehicle.requirements import (actuator_requirements, common_period, requirements_for,
-                                             steady_state_requirements)
+from suspension.vehicle.requirements import (
+    actuator_requirements,
+    common_period,
+    requirements_for,
+    steady_state_requirements,
+)
 
 F = np.array([0.3, 1.0, 1.2, 2.5, 5.0, 9.0, 9.0317, 15.0, 30.0])
 # an asymmetric road: a second harmonic in quadrature makes every response's crest differ from its trough

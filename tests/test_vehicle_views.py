@@ -15,9 +15,9 @@ from suspension import TABLE_I, paper, table_ii_road  # noqa: E402
 from suspension.report.vehicle import requirements_rows  # noqa: E402
 from suspension.vehicle.requirements import requirements_for  # noqa: E402
 from suspension.views import quarter_car_plots as plots  # noqa: E402
-from suspension.views.controls import find_sliders  # noqa: E402
-from suspension.views.vehicle_widgets import ride_explorer, requirements_explorer, transmissibility_explorer  # noqa: E402
 from suspension.views import vehicle_explorers as vx  # noqa: E402
+from suspension.views.controls import find_sliders  # noqa: E402
+from suspension.views.vehicle_widgets import requirements_explorer, ride_explorer, transmissibility_explorer  # noqa: E402
 
 
 def images(widget):

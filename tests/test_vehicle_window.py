@@ -8,9 +8,15 @@ import numpy as np
 import pytest
 
 from suspension import paper
-from suspension.vehicle.requirements import (START_UP_DURATION, alternative_readings, printing_noise,
-                                             table_iii_rms_deviation, window_identifiability, window_sweep)
 from suspension.report.vehicle import requirements_rows
+from suspension.vehicle.requirements import (
+    START_UP_DURATION,
+    alternative_readings,
+    printing_noise,
+    table_iii_rms_deviation,
+    window_identifiability,
+    window_sweep,
+)
 from suspension.vehicle.road import table_iii_road
 
 

@@ -3,10 +3,7 @@ idempotent Colab install cell."""
 
 import importlib.util
 import json
-import shutil
 from pathlib import Path
-
-import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 

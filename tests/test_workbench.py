@@ -1,18 +1,26 @@
 """Experiments: spectrum, generator damping, the rig against the linear model, CSV handling."""
 
-import math
 
 import numpy as np
 import pytest
 
 from suspension import TABLE_I, frequency_response, state_space
 from suspension.drive.converter import TwoPhaseActuator
-from suspension.vehicle.road import Sine, SumOfSines, drum_road
-from suspension.rig.spectrum import amplitude_spectrum, spectral_peaks
 from suspension.report.rig import workbench_rows
-from suspension.rig.workbench import (EXAMPLE_FILE, generator_damping, generator_impedance_damping,
-                                      lab_winding_resistance, load_for_damping, nearest_preferred, read_measurement,
-                                      simulate_rig, synthetic_measurement, write_measurement)
+from suspension.rig.spectrum import amplitude_spectrum, spectral_peaks
+from suspension.rig.workbench import (
+    EXAMPLE_FILE,
+    generator_damping,
+    generator_impedance_damping,
+    lab_winding_resistance,
+    load_for_damping,
+    nearest_preferred,
+    read_measurement,
+    simulate_rig,
+    synthetic_measurement,
+    write_measurement,
+)
+from suspension.vehicle.road import Sine, SumOfSines, drum_road
 
 ACT = TwoPhaseActuator.from_design()
 

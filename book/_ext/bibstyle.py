@@ -16,8 +16,8 @@ from __future__ import annotations
 import pybtex.plugin
 from pybtex.style.formatting import unsrt
 from pybtex.style.sorting import BaseSortingStyle
-from pybtex.style.template import join, names, optional_field, sentence
 from pybtex.style.template import field as bfield
+from pybtex.style.template import join, names, optional_field, sentence
 
 _NO_DATE = optional_field("__year_is_printed_after_the_authors__")
 

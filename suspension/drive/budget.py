@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import math
 
-
 from .._validate import finite, positive
 from ..vehicle.quarter_car import TABLE_I, state_space
 from ..vehicle.response import frequency_response

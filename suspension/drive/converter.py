@@ -18,8 +18,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
@@ -54,7 +54,7 @@ class TwoPhaseActuator:
             object.__setattr__(self, name, positive(name, getattr(self, name)))
 
     @classmethod
-    def from_design(cls, design=None, inductance: float = 5e-3) -> "TwoPhaseActuator":
+    def from_design(cls, design=None, inductance: float = 5e-3) -> TwoPhaseActuator:
         """From a sized actuator (default: :func:`suspension.machine.sizing.prototype`)."""
         if design is None:
             design = prototype()

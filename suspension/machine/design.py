@@ -27,11 +27,11 @@ length) with three coolings (natural convection, forced air, a water jacket) and
 
 from __future__ import annotations
 
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import asdict, dataclass, replace
 import json
 import math
 import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -445,7 +445,8 @@ def demag_field(d: Design, peak_factor: float = 2.0, h: float = FEA_H) -> dict |
     exceeded by all but :data:`DEMAG_QUANTILE` of the magnet volume (``margin``), the worst element's margin
     (``worst``) and the volume fraction past the knee (``demagnetised_fraction``); ``None`` without an FEA model.
     """
-    from .fea import MAGNET as MAGNET_REGION, solve
+    from .fea import MAGNET as MAGNET_REGION
+    from .fea import solve
     from .magnets import MU0
 
     out = {"margin": math.inf, "worst": math.inf, "demagnetised_fraction": 0.0}

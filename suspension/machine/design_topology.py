@@ -25,8 +25,8 @@ winding's radial build of ``r`` times the fundamental's peak radial field.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import ive, kve

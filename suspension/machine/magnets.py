@@ -18,10 +18,10 @@ temperatures outside it are refused.
 from __future__ import annotations
 
 import csv
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
-import math
 
 from .._validate import finite, non_negative, positive
 

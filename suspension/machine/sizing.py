@@ -30,8 +30,8 @@ Readings the book takes where the paper is ambiguous:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 from .._validate import finite, non_negative, positive
 from .magnets import MagnetGrade, grade

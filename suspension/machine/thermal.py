@@ -32,8 +32,8 @@ that system.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
 import math
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.linalg import expm

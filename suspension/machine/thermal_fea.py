@@ -17,8 +17,8 @@ follow every material boundary.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.linalg import spsolve
@@ -27,7 +27,7 @@ from skfem import Basis, BilinearForm, ElementTriP0, ElementTriP2, FacetBasis, F
 from .._validate import positive
 from . import thermal_materials as mat
 from .sizing import COPPER_TEMPERATURE_COEFFICIENT
-from .thermal import ThermalGeometry, ThermalState, with_cooling, COOLING_PRESETS
+from .thermal import COOLING_PRESETS, ThermalGeometry, ThermalState, with_cooling
 
 MAX_DOFS = 400_000
 """Largest system the FEA accepts (memory and time stay within a few seconds); coarsen ``h`` to get under it."""

@@ -26,14 +26,14 @@ The car file
 
 from __future__ import annotations
 
-from dataclasses import fields
 import json
 import tomllib
+from dataclasses import fields
 
-from . import tables
 from ..system.full_car_control import CONTROLLERS
 from ..system.full_car_eval import ROW_FIELDS, SCENARIO_NAMES, scenario_row
 from ..vehicle.full_car import DEFAULT_CAR, FullCar
+from . import tables
 
 
 def load_car(path: str) -> FullCar:

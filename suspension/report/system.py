@@ -18,15 +18,15 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 import tomllib
+from pathlib import Path
 
-from . import tables
 from ..system.control import CONTROLLERS
 from ..system.corner import ROW_FIELDS, Corner, evaluate_cached
 from ..system.corner_actuator import DESIGNS
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
 from ..vehicle.road import ISO8608_CLASSES
+from . import tables
 
 DEFAULT_ROADS = (("B", 50.0), ("C", 72.0), ("D", 100.0))
 """ISO 8608 class and speed (km/h) of the default rows."""

@@ -17,9 +17,9 @@ report is a list of rows. The API:
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-import json
 
 Row = dict[str, object]
 

@@ -7,8 +7,8 @@ from __future__ import annotations
 import pandas as pd
 
 from .. import paper
-from ..vehicle.requirements import START_UP_DURATION, WINDOWS, requirements_for, window_identifiability
 from ..vehicle.comfort import fit_boundary_level
+from ..vehicle.requirements import START_UP_DURATION, WINDOWS, requirements_for, window_identifiability
 from ..vehicle.ride import table_iii_exposures
 from ..vehicle.road import table_ii_road, table_iii_road
 from .tables import Row

@@ -14,11 +14,11 @@ small against ``R + R_L``.
 from __future__ import annotations
 
 import csv
-from dataclasses import dataclass
 import functools
 import io
 import math
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -115,7 +115,7 @@ class RigResult:
     load_power: np.ndarray | None = None
     copper_power: np.ndarray | None = None
 
-    def steady(self, settle: float = 2.0) -> "RigResult":
+    def steady(self, settle: float = 2.0) -> RigResult:
         """The run after ``settle`` seconds."""
         m = self.t >= settle
         pick = lambda x: None if x is None else x[m]  # noqa: E731

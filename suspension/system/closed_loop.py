@@ -25,18 +25,18 @@ carries the filtered current.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
 
-from .._validate import positive, choice
+from .._validate import choice, positive
 from ..drive.converter import HysteresisBridge, TwoPhaseActuator, max_switching_frequency
 from ..drive.losses import Device, switching_loss
 from ..vehicle.comfort import rms
-from ..vehicle.requirements import paper_run
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, force_law, state_space
+from ..vehicle.requirements import paper_run
 from ..vehicle.road import Road, as_sum, table_ii_road
 
 
@@ -205,7 +205,7 @@ class LoopResult:
                 "copper_loss": float(np.trapezoid(self.copper_loss, t)),
                 "mechanical": float(np.trapezoid(self.mechanical_power, t))}
 
-    def window(self, start: float, stop: float) -> "LoopResult":
+    def window(self, start: float, stop: float) -> LoopResult:
         m = (self.t >= start) & (self.t <= stop)
         arrays = {k: getattr(self, k)[m] for k in ("t", "z_s", "z_u", "v_s", "v_u", "i_a", "i_b", "u_a", "u_b",
                                                     "road", "theta", "force", "force_reference", "a_s")}

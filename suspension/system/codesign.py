@@ -23,14 +23,15 @@ per corner, comfort ``a_w`` in m/s²).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
 import math
 import time
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .._validate import choice, positive
-from ..machine.design import AMBIENT, BOUNDS, FORCE, Design, Front, evaluate as evaluate_design, load_study, verify
+from ..machine.design import AMBIENT, BOUNDS, FORCE, Design, Front, load_study, verify
+from ..machine.design import evaluate as evaluate_design
 from ..machine.design_topology import TOPOLOGIES
 from ..machine.thermal import COOLINGS
 from ..vehicle.ride import synthesize

@@ -25,20 +25,19 @@ The mean *mechanical* power on a white-velocity road is the same for every law
 
 from __future__ import annotations
 
-from functools import lru_cache
 import math
+from functools import lru_cache
 
 import numpy as np
 
 from .._validate import choice, positive
 from ..vehicle.comfort import weighting_gain
-from .control_energy import Drive, drive_power
-from .control_laws import (Controller, closed_loop, frequency_responses, groundhook, hybrid, is_stable, passive,
-                           skyhook)
-from .control_lqr import LQRWeights, levelled_lqr, lqr
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
 from ..vehicle.ride import synthesize
 from ..vehicle.road import ISO8608_CLASSES, RandomRoad, iso8608_road
+from .control_energy import Drive, drive_power
+from .control_laws import Controller, closed_loop, frequency_responses, groundhook, hybrid, is_stable, passive, skyhook
+from .control_lqr import LQRWeights, levelled_lqr, lqr
 
 CONTROLLERS = ("passive", "skyhook", "groundhook", "hybrid", "lqr", "hinf")
 """Names accepted by :func:`controller`."""

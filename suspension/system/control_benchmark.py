@@ -19,17 +19,17 @@ MATLAB cannot be run here; the example's published numbers we compare with are c
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
-import math
 
 import numpy as np
 from scipy.linalg import expm
 
 from .._validate import positive
+from ..vehicle.quarter_car import QuarterCar, StateSpace
 from .control_hinf import as_controller, generalized_plant, synthesize
 from .control_laws import Controller, closed_loop, frequency_responses, static_law
-from ..vehicle.quarter_car import QuarterCar, StateSpace
 
 BENCHMARK_CAR = QuarterCar(sprung_mass=300.0, unsprung_mass=60.0, spring_stiffness=16_000.0,
                            tyre_stiffness=190_000.0, damping=1000.0, skyhook_gain=0.0)

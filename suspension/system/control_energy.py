@@ -23,8 +23,8 @@ The drive's voltage limit is checked sample by sample: ``|u| ≤ U`` minus the t
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -78,7 +78,7 @@ class Drive:
         choice("device", self.device, ("igbt", "mosfet"))
 
     @classmethod
-    def from_design(cls, design=None, device: str = "igbt", inductance: float = 5e-3, band: float = 0.5) -> "Drive":
+    def from_design(cls, design=None, device: str = "igbt", inductance: float = 5e-3, band: float = 0.5) -> Drive:
         """From a sized actuator (default :func:`suspension.machine.sizing.prototype`): ``KΦ`` and ``R`` via
         :meth:`suspension.drive.converter.TwoPhaseActuator.from_design`, the rated force, stroke and bus."""
         design = prototype() if design is None else design
@@ -87,7 +87,7 @@ class Drive:
                    pole_pitch=act.pole_pitch, bus_voltage=design.supply_voltage, band=band,
                    rated_force=design.rated_force, stroke=design.stroke, device=device)
 
-    def with_device(self, device: str) -> "Drive":
+    def with_device(self, device: str) -> Drive:
         """The same drive with another semiconductor (``"igbt"`` or ``"mosfet"``)."""
         from dataclasses import replace
 

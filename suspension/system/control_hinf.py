@@ -31,8 +31,8 @@ import numpy as np
 
 from .._extras import ensure
 from .._validate import finite, positive
-from .control_laws import Controller
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
+from .control_laws import Controller
 
 ensure("control", "slycot", extra="control")
 

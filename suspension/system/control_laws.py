@@ -30,8 +30,8 @@ Laws (the paper's eq. (6) and the field's usual alternatives; Karnopp et al. 197
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 

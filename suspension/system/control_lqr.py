@@ -29,9 +29,9 @@ from scipy.linalg import solve_continuous_lyapunov
 
 from .._extras import ensure
 from .._validate import non_negative, positive
+from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 from .control_laws import Controller, static_law
 from .corner_static import PAYLOAD, static_sag
-from ..vehicle.quarter_car import TABLE_I, QuarterCar, state_space
 
 ensure("control", extra="control")
 

@@ -24,10 +24,10 @@ from scipy.integrate import solve_ivp
 from .._validate import positive
 from ..drive.losses import DEVICES
 from ..vehicle.comfort import weighted_rms_spectral
-from .control_energy import Drive
-from .control_laws import Controller, closed_loop
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
 from ..vehicle.road import RandomRoad
+from .control_energy import Drive
+from .control_laws import Controller, closed_loop
 
 MAX_STEPS = 2_000_000
 """Largest number of output samples one simulation may produce (period × rate)."""

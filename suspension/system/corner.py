@@ -33,16 +33,16 @@ drives it over an ISO 8608 road at a speed:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from functools import lru_cache
-import math
 
 import numpy as np
 
 from .._validate import choice, finite, non_negative, positive
-from ..machine.design import ARMATURE_FLUX_DENSITY, AMBIENT, FORCE, thermal_geometry
-from ..machine.sizing import LAMINATION_DENSITY
+from ..machine.design import AMBIENT, ARMATURE_FLUX_DENSITY, FORCE, thermal_geometry
 from ..machine.magnets import grade
+from ..machine.sizing import LAMINATION_DENSITY
 from ..machine.thermal import COOLINGS, ThermalRunaway, iron_loss_bound, steady_state
 from ..vehicle.comfort import weighting_gain
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
@@ -126,7 +126,7 @@ class Corner:
         """The wound actuator (:func:`~suspension.system.corner_actuator.actuator`)."""
         return actuator(self.design, self.bus_voltage, self.cooling)
 
-    def with_(self, **changes) -> "Corner":
+    def with_(self, **changes) -> Corner:
         """A copy with some fields changed (validated again)."""
         known = {f.name for f in fields(self)}
         bad = set(changes) - known

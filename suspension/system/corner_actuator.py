@@ -19,9 +19,9 @@ temperature by the change of the grade's knee field (*predicted*, first order in
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
-import math
 
 from .._validate import choice, finite, positive
 from ..machine.design import FILL_FACTOR, PEAK_SPEED, STROKE, Design, load_study, reevaluate

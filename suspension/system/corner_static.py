@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import non_negative
-from .control_laws import MEASUREMENTS, Controller
 from ..vehicle.quarter_car import QuarterCar
+from .control_laws import MEASUREMENTS, Controller
 
 GRAVITY = 9.80665
 """Standard gravity, m/s² (ISO 80000-3)."""

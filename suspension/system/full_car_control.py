@@ -26,17 +26,25 @@ The actuators follow their references through the current loop, a first-order la
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
-import math
 
 import numpy as np
 from scipy.linalg import solve_continuous_are
 
 from .._validate import choice, non_negative, positive
 from ..vehicle.comfort_rotational import SEAT_FACTORS
-from ..vehicle.full_car import (DEFAULT_CAR, FullCar, FullCarModel, deflection_map, deflection_stiffness, geometry,
-                                mass_matrix, state_space)
+from ..vehicle.full_car import (
+    DEFAULT_CAR,
+    FullCar,
+    FullCarModel,
+    deflection_map,
+    deflection_stiffness,
+    geometry,
+    mass_matrix,
+    state_space,
+)
 
 CONTROLLERS = ("passive", "skyhook", "modal", "lqr", "modal+ff", "lqr+ff")
 """Names accepted by :func:`full_car_controller`."""

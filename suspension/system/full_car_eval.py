@@ -17,8 +17,8 @@ prototype's actuator, ``K_Φ``, ``R`` and ``L`` from :meth:`~suspension.system.c
 
 from __future__ import annotations
 
-from functools import lru_cache
 import math
+from functools import lru_cache
 
 import numpy as np
 from scipy.linalg import expm
@@ -31,8 +31,7 @@ from ..vehicle.ride import synthesize
 from ..vehicle.two_track import SCENARIOS, Manoeuvre, TwoTrackRoad, manoeuvre_inputs, two_track_road
 from .control_energy import Drive, drive_power
 from .control_saturation import force_range
-from .full_car_control import (CONTROLLERS, CarLoop, close_loop, frequency_response, full_car_controller,
-                               is_stable)
+from .full_car_control import CONTROLLERS, CarLoop, close_loop, frequency_response, full_car_controller, is_stable
 
 SCENARIO_NAMES = ("road", "turn", "brake", "bump")
 ROW_FIELDS = ("scenario", "controller", "speed_kmh", "a_w_seat", "heave_rms_mm", "pitch_rms_deg", "roll_rms_deg",

@@ -135,9 +135,9 @@ def exposure_minutes(design: Design, rms_force: float, cooling: str, ambient: fl
     ``rms_force`` (N), by the network's transient; ``math.inf`` if the steady state keeps every limit. The loss is
     held at the hot magnets' force constant (conservative: cold magnets need less current)."""
     from ..machine.design import thermal_geometry
+    from ..machine.magnets import grade
     from ..machine.thermal import COOLING_PRESETS, transient
     from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
-    from ..machine.magnets import grade
 
     d = under_duty(design, rms_force, 1.2, cooling, ambient)
     if d.winding_temperature < 400 and max(d.constraints[2:5]) <= 0:

@@ -19,8 +19,8 @@ crest factor; Annex C gives the comfort reactions.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import signal

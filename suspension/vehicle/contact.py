@@ -10,8 +10,8 @@ load, actuator figures) no longer hold. :func:`lift_off` measures it on the line
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp

@@ -37,8 +37,8 @@ linear model.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
 import math
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -169,7 +169,7 @@ class FullCar:
         if abs(self.seat_x) > self.wheelbase or abs(self.seat_y) > max(self.track_front, self.track_rear):
             raise ValueError("seat_x and seat_y must place the seat within the car's footprint")
 
-    def with_(self, **changes: float) -> "FullCar":
+    def with_(self, **changes: float) -> FullCar:
         """A copy with some parameters changed (validated again); an unknown name raises ``ValueError``."""
         known = {f.name for f in fields(self)}
         for key in changes:

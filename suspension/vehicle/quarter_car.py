@@ -25,8 +25,8 @@ inputs ``u = [z_r, F]``, where ``F`` is an extra force acting like ``F_A``
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
 import math
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -107,7 +107,7 @@ class QuarterCar:
             if not lo <= x <= hi:
                 raise ValueError(f"{name} must lie in [{lo:g}, {hi:g}] {unit}, got {x!r}")
 
-    def with_(self, **changes: float) -> "QuarterCar":
+    def with_(self, **changes: float) -> QuarterCar:
         """A copy with some parameters changed (validated again)."""
         known = {f.name for f in fields(self)}
         for key in changes:

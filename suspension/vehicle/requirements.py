@@ -16,18 +16,17 @@ identify it (several run lengths fit within the printing precision of the tables
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 from fractions import Fraction
 from functools import lru_cache
-import math
 
 import numpy as np
 
 from .. import paper
 from .._validate import choice, positive
 from .quarter_car import TABLE_I, QuarterCar, state_space
-from .response import (MAX_SAMPLES, Response, check_samples, from_rest, respond, state_phasors,
-                       steady_state)
+from .response import MAX_SAMPLES, Response, check_samples, from_rest, respond, state_phasors, steady_state
 from .road import TABLE_III_CASES, Road, SumOfSines, as_sum, table_iii_road
 
 WINDOWS = ("start-up", "steady-state")

@@ -13,8 +13,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -62,7 +62,7 @@ class Response:
         """
         return self.outputs["force"] * self.outputs["v_rel"]
 
-    def window(self, start: float, stop: float) -> "Response":
+    def window(self, start: float, stop: float) -> Response:
         """The part with ``start <= t <= stop`` (s)."""
         m = (self.t >= start - 1e-12) & (self.t <= stop + 1e-12)
         if not np.any(m):

@@ -9,9 +9,9 @@ are provided as :func:`table_ii_road` (1.2 Hz, 1 in) and
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
-from typing import Iterable
+from collections.abc import Iterable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -88,7 +88,7 @@ class SumOfSines:
         object.__setattr__(self, "components", comps)
 
     @classmethod
-    def of(cls, *pairs: Iterable[float]) -> "SumOfSines":
+    def of(cls, *pairs: Iterable[float]) -> SumOfSines:
         """Build from ``(amplitude, frequency[, phase])`` tuples (m, Hz, rad)."""
         if len(pairs) > MAX_COMPONENTS:
             raise ValueError(f"pairs: at most {MAX_COMPONENTS} components, got {len(pairs)}")

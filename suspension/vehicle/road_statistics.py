@@ -9,7 +9,6 @@ realisations is reported (median and 5–95 % range). SI units throughout.
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from .._validate import positive

@@ -16,8 +16,8 @@ same loop with the true ``e^{-jωτ}`` for checking. SI units: Hz, s, N·s/m.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import pade
@@ -27,7 +27,8 @@ from .._validate import non_negative
 from .comfort import weighting_gain
 from .quarter_car import OUTPUTS, TABLE_I, QuarterCar, StateSpace, state_space
 from .response import frequency_response
-from .ride import G as g, check_road
+from .ride import G as g
+from .ride import check_road
 from .road import iso8608_road
 
 

@@ -29,14 +29,14 @@ Manoeuvres
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import k1
 
 from .._validate import choice, finite, non_negative, positive
-from .full_car import G, FullCar
+from .full_car import FullCar, G
 from .road import RandomRoad, iso8608_road
 
 

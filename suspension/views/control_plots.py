@@ -4,7 +4,6 @@ and :mod:`suspension.system.control_benchmark`; units are in every axis label.""
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from . import style

@@ -14,8 +14,8 @@ from ..system.control import CONTROLLERS, controller, evaluate, spectra
 from ..system.control_lqr import LQRWeights
 from ..vehicle.road import iso8608_road
 from . import style
-from .controls import columns, guarded, slider
 from .control_plots import plot_spectra
+from .controls import columns, guarded, slider
 
 HINF_BETAS = (0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99)
 """β values the live view offers (each is a new H∞ synthesis, about a second)."""

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import html as _html
 import math
-from typing import Callable
+from collections.abc import Callable
 
 import ipywidgets as w
 import traitlets

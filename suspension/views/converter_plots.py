@@ -4,9 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..drive.converter import (
+    DriveResult,
+    HysteresisBridge,
+    TwoPhaseActuator,
+    max_switching_frequency,
+    simulate_drive,
+    switching_frequency,
+)
 from ..system.closed_loop import LoopResult
-from ..drive.converter import (DriveResult, HysteresisBridge, TwoPhaseActuator, max_switching_frequency,
-                               simulate_drive, switching_frequency)
 from ..vehicle.response import Response
 from . import style
 

@@ -11,9 +11,15 @@ import matplotlib.pyplot as plt
 
 from ..machine.design import AMBIENT
 from ..machine.thermal import COOLINGS
-from ..system.thermal_duty import (ROAD_CLASSES, force_at_current_density, prototype_corrected, road_duty,
-                                    temperature_curve, under_duty)
 from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
+from ..system.thermal_duty import (
+    ROAD_CLASSES,
+    force_at_current_density,
+    prototype_corrected,
+    road_duty,
+    temperature_curve,
+    under_duty,
+)
 from . import style
 from .controls import columns, guarded, slider
 from .thermal_plots import COOLING_STYLE, plot_duty

@@ -10,8 +10,14 @@ import pandas as pd
 
 from .. import paper
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, modes, state_space, uncoupled_frequencies
-from ..vehicle.requirements import (WINDOWS, ActuatorRequirements, actuator_requirements, design_envelope,
-                                    requirements_for, window_sweep)
+from ..vehicle.requirements import (
+    WINDOWS,
+    ActuatorRequirements,
+    actuator_requirements,
+    design_envelope,
+    requirements_for,
+    window_sweep,
+)
 from ..vehicle.response import Response, frequency_response
 from ..vehicle.road import Road
 from . import style

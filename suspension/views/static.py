@@ -22,8 +22,9 @@ from __future__ import annotations
 import html as _html
 import io
 import json
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import ipywidgets as w
 import matplotlib.pyplot as plt

@@ -18,8 +18,7 @@ from ..vehicle.contact import lift_off
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, state_space
 from ..vehicle.requirements import actuator_requirements, paper_run
 from ..vehicle.response import frequency_response
-from ..vehicle.ride import phasors
-from ..vehicle.ride import ride_metrics, synthesize
+from ..vehicle.ride import phasors, ride_metrics, synthesize
 from ..vehicle.road import ISO8608_CLASSES, SumOfSines, iso8608_road
 from . import style
 from .controls import columns, guarded, slider

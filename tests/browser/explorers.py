@@ -9,7 +9,6 @@ import re
 import matplotlib.pyplot as plt
 import pytest
 
-
 #: text boxes whose text is wider than the box that clips it (readouts, labels, number entries)
 CLIPPED_JS = """() => [...document.querySelectorAll('.widget-readout, .widget-label, .widget-inline-hbox input')]
     .filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth + 1)

@@ -4,9 +4,7 @@ every request off 127.0.0.1 blocked; and the live Voilà app of chapter 1."""
 from __future__ import annotations
 
 import html as _html
-import json
 import re
-from pathlib import Path
 
 import pytest
 

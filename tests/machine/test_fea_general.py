@@ -1,14 +1,23 @@
 """The general axisymmetric geometry (a list of rectangular regions, no forms written) against independent
 solutions: magpylib's analytical fields with the iron removed, and a closed-form reluctance with iron."""
 
-from dataclasses import replace
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from suspension.machine.fea import (ConvergenceError, Geometry, Linear, Magnet, Region, SteelCurve, solve,
-                                    solve_geometry, table_v_model)
+from suspension.machine.fea import (
+    ConvergenceError,
+    Geometry,
+    Linear,
+    Magnet,
+    Region,
+    SteelCurve,
+    solve,
+    solve_geometry,
+    table_v_model,
+)
 from suspension.machine.magnets import MU0, grade
 
 magpy = pytest.importorskip("magpylib")

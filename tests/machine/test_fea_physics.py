@@ -7,10 +7,15 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from suspension.machine.fea import COARSE_H, table_v_model
-from suspension.machine.fea.studies import (demagnetization_sweep, force_constant_ratio, force_ripple,
-                                            magnet_volume_comparison, phase_inductance, radial_sensitivity)
-from suspension.machine.fea import PolePitchModel, demagnetization, solve
+from suspension.machine.fea import COARSE_H, PolePitchModel, demagnetization, solve, table_v_model
+from suspension.machine.fea.studies import (
+    demagnetization_sweep,
+    force_constant_ratio,
+    force_ripple,
+    magnet_volume_comparison,
+    phase_inductance,
+    radial_sensitivity,
+)
 from suspension.machine.magnets import grade
 
 magpy = pytest.importorskip("magpylib")

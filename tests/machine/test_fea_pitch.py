@@ -11,9 +11,21 @@ import numpy as np
 import pytest
 
 from suspension import paper
-from suspension.machine.fea import (AIR, COARSE_H, CONVERGED_H, PolePitchModel, SteelCurve, build_mesh,
-                                    cylinder_axial_field, force_vs_current, force_vs_position, isolated_magnet, solve,
-                                    table_v_model, table_v_quantities)
+from suspension.machine.fea import (
+    AIR,
+    COARSE_H,
+    CONVERGED_H,
+    PolePitchModel,
+    SteelCurve,
+    build_mesh,
+    cylinder_axial_field,
+    force_vs_current,
+    force_vs_position,
+    isolated_magnet,
+    solve,
+    table_v_model,
+    table_v_quantities,
+)
 from suspension.machine.fea.pitch import _regions_at
 from suspension.machine.fea.studies import magpylib_coil_force
 from suspension.machine.magnets import grade

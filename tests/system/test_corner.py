@@ -5,7 +5,8 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from suspension.machine.design import ARMATURE_FLUX_DENSITY, thermal_geometry
 from suspension.machine.magnets import grade

@@ -10,8 +10,17 @@ import control as ct
 import numpy as np
 import pytest
 
-from suspension.system.full_car_control import (CONTROLLERS, CarLQRWeights, close_loop, frequency_response,
-                                                full_car_controller, is_stable, lqr_cost, lqr_design, lqr_model)
+from suspension.system.full_car_control import (
+    CONTROLLERS,
+    CarLQRWeights,
+    close_loop,
+    frequency_response,
+    full_car_controller,
+    is_stable,
+    lqr_cost,
+    lqr_design,
+    lqr_model,
+)
 from suspension.system.full_car_eval import default_drive, evaluate_manoeuvre, periodic_inputs, simulate
 from suspension.vehicle.full_car import CORNERS, DEFAULT_CAR
 from suspension.vehicle.quarter_car import state_space as quarter_state_space

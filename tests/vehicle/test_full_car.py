@@ -11,11 +11,20 @@ from scipy.integrate import quad
 
 from suspension.vehicle import comfort
 from suspension.vehicle.comfort_rotational import SEAT_FACTORS, seat_value, we_gain
-from suspension.vehicle.full_car import (DEFAULT_CAR, PARAMETERS, FullCar, deflection_map, manoeuvre_loads,
-                                         mass_matrix, natural_frequencies, stiffness_matrix, state_space)
+from suspension.vehicle.full_car import (
+    DEFAULT_CAR,
+    PARAMETERS,
+    FullCar,
+    deflection_map,
+    manoeuvre_loads,
+    mass_matrix,
+    natural_frequencies,
+    state_space,
+    stiffness_matrix,
+)
 from suspension.vehicle.quarter_car import state_space as quarter_state_space
 from suspension.vehicle.response import frequency_response
-from suspension.vehicle.two_track import (SCENARIOS, isotropic_coherence, manoeuvre_inputs, two_track_road)
+from suspension.vehicle.two_track import SCENARIOS, isotropic_coherence, manoeuvre_inputs, two_track_road
 
 
 def decoupled_car(**extra) -> FullCar:

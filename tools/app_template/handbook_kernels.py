@@ -21,7 +21,6 @@ from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelMana
 from traitlets import Float
 
 
-
 class HandbookKernelManager(AsyncMappingKernelManager):
     """:class:`AsyncMappingKernelManager` whose culler skips kernels waiting in Voilà's pre-heated pools,
     and kernels handed to a page that has not connected yet (for up to :attr:`connect_grace` s)."""

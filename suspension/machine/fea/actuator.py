@@ -3,15 +3,14 @@ mesh convergence. Built on :mod:`.pitch` and :mod:`suspension.machine.sizing` (S
 
 from __future__ import annotations
 
-from dataclasses import replace
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from ... import paper
 from ..._validate import choice, positive
-from ..sizing import (TABLE_V_CURRENT_DENSITY, TABLE_V_FITTED, ActuatorDesign, prototype, size_actuator,
-                      table_v_design)
+from ..sizing import TABLE_V_CURRENT_DENSITY, TABLE_V_FITTED, ActuatorDesign, prototype, size_actuator, table_v_design
 from .pitch import PolePitchModel, Solution, solve
 
 TABLE_V_AMPERE_TURNS = {"axial": 1226.0, "radial": 1025.0}

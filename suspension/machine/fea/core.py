@@ -17,8 +17,8 @@ checks and the general region list of :mod:`.geometry`) builds a :class:`FieldPr
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import time
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse import csc_matrix

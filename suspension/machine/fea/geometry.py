@@ -19,8 +19,8 @@ the stored energy. A moving-coil or moving-iron tubular actuator is a list of re
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 

@@ -11,8 +11,8 @@ material and segment boundary; the solver is :func:`.core.newton`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
 import math
+from dataclasses import dataclass, replace
 
 import numpy as np
 

@@ -80,7 +80,7 @@ class MoverModel:
         return self.coils * self.tau / 2
 
     @classmethod
-    def from_design(cls, design: ActuatorDesign, **kw) -> "MoverModel":
+    def from_design(cls, design: ActuatorDesign, **kw) -> MoverModel:
         """The whole sized actuator (default clearance from the design)."""
         return cls(d1=design.d1, d2=design.d2, d3=design.d3, hp=design.hp, hm=design.hm,
                    clearance=design.air_gap - design.coil_radial, poles=design.poles, coils=design.coils, **kw)

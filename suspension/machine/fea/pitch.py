@@ -19,18 +19,27 @@ coils and by the Maxwell stress in a current-free layer of the gap (:class:`Solu
 
 from __future__ import annotations
 
+import math
+import time
 from collections import OrderedDict
 from dataclasses import dataclass, field
 from functools import lru_cache
-import math
-import time
 
 import numpy as np
 
 from ..._validate import choice, finite, positive
 from ..magnets import MU0, MagnetGrade, grade
-from .core import (AxisymmetricField, FieldProblem, MagnetGroup, check_newton_options, condensed, csc, factorize,
-                   magnet_group, newton)
+from .core import (
+    AxisymmetricField,
+    FieldProblem,
+    MagnetGroup,
+    check_newton_options,
+    condensed,
+    csc,
+    factorize,
+    magnet_group,
+    newton,
+)
 from .discrete import TensorP2, check_dofs, graded_lines, line_count
 from .materials import LAMINATION, NU0, SOLID_STEEL, SteelCurve, clear_tables
 
@@ -359,7 +368,7 @@ def pitch_problem(model: PolePitchModel, pm: _PitchMesh) -> FieldProblem:
     return FieldProblem(pm.disc, nu, J, steel, [] if group is None else [group])
 
 
-_SOLUTIONS: "OrderedDict[tuple, Solution]" = OrderedDict()
+_SOLUTIONS: OrderedDict[tuple, Solution] = OrderedDict()
 _SOLUTION_CACHE_SIZE = 48
 
 

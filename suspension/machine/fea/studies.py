@@ -17,8 +17,8 @@ Each function answers one question a reviewer of the magnetic design asks, from 
 
 from __future__ import annotations
 
-from dataclasses import replace
 import math
+from dataclasses import replace
 
 import numpy as np
 
