@@ -18,27 +18,18 @@ import pathlib
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1] / "suspension"
-LAYERS = (("_validate", "paper"), ("vehicle",), ("machine",), ("drive",), ("rig",), ("system",), ("report",),
+LAYERS = (("_validate", "_extras", "paper"), ("vehicle",), ("machine",), ("drive",), ("rig",), ("system",), ("report",),
           ("views",))
 """Bottom to top; the names in one tuple share a layer (and do not import each other)."""
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 FACADE = ("__init__", "__main__")
 """The package's own ``__init__`` (re-exports) and ``__main__`` (the command line) stand above every layer."""
 
-KNOWN_FUNCTION_LEVEL = {
-    "machine/actuator_fea.py": "imports paper inside table_v_rows",
-    "system/control.py": "imports vehicle.road inside road_power",
-    "system/thermal_duty.py": "imports vehicle and machine inside functions",
-    "views/comfort_plots.py": "imports vehicle inside functions",
-    "views/fem_plots.py": "imports machine inside functions",
-    "views/quarter_car_plots.py": "imports vehicle inside functions",
-    "views/vehicle_explorers.py": "imports vehicle inside functions",
-    "views/vehicle_widgets.py": "imports vehicle inside functions",
-}
-"""Files other helpers own whose function-level crossings are still to be moved to module top (strict
-xfail: the test fails once a file is fixed, so that its entry is removed)."""
+KNOWN_FUNCTION_LEVEL: dict[str, str] = {}
+"""Files whose function-level crossings are still to be moved to module top (strict xfail: the test fails
+once a file is fixed, so that its entry is removed)."""
 KNOWN_UPWARD: dict[str, str] = {}
-"""Files whose upward imports other helpers still have to remove (strict xfail, as above)."""
+"""Files whose upward imports are still to be removed (strict xfail, as above)."""
 
 
 def _files() -> list[pathlib.Path]:

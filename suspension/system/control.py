@@ -34,7 +34,7 @@ from .._validate import choice, positive
 from ..vehicle.comfort import weighting_gain
 from ..vehicle.quarter_car import TABLE_I, QuarterCar
 from ..vehicle.ride import synthesize
-from ..vehicle.road import ISO8608_CLASSES, RandomRoad, iso8608_road
+from ..vehicle.road import ISO8608_CLASSES, ISO8608_N0, RandomRoad, iso8608_road
 from .control_energy import Drive, drive_power
 from .control_laws import Controller, closed_loop, frequency_responses, groundhook, hybrid, is_stable, passive, skyhook
 from .control_lqr import LQRWeights, levelled_lqr, lqr
@@ -162,7 +162,6 @@ def road_power(road_class: str, speed_kmh: float, params: QuarterCar = TABLE_I) 
     must absorb exactly this mean power: the *mechanical* energy bill is the same for every controller.
     """
     choice("road_class", road_class, ISO8608_CLASSES)
-    from ..vehicle.road import ISO8608_N0
 
     V = positive("speed_kmh", speed_kmh) / 3.6
     return params.tyre_stiffness * (2 * math.pi * ISO8608_N0) ** 2 * ISO8608_CLASSES[road_class] * V / 4

@@ -16,8 +16,14 @@ import math
 import numpy as np
 
 from .._validate import choice, finite, positive
-from ..machine.design import AMBIENT, Design, continuous_rating, load_study, prototype_design, reevaluate
-from ..machine.thermal import COOLINGS
+from ..machine.design import (AMBIENT, Design, continuous_rating, load_study, prototype_design, reevaluate,
+                              thermal_geometry)
+from ..machine.magnets import grade
+from ..machine.thermal import COOLING_PRESETS, COOLINGS, transient
+from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
+from ..vehicle.requirements import requirements_for
+from ..vehicle.ride import ride_metrics
+from ..vehicle.road import iso8608_road, table_iii_road
 
 ROAD_CLASSES = ("A", "B", "C", "D")
 
@@ -34,8 +40,6 @@ def prototype_corrected(cooling: str = "natural", ambient: float = AMBIENT, magn
 
 def table_iii_duty(case: int) -> dict[str, float]:
     """RMS force (N) and peak relative speed (m/s) of paper Table III's road ``case`` (1–3), steady state."""
-    from ..vehicle.requirements import requirements_for
-    from ..vehicle.road import table_iii_road
 
     if case not in (1, 2, 3):
         raise ValueError(f"case must be 1, 2 or 3 (paper Table III), got {case!r}")
@@ -45,8 +49,6 @@ def table_iii_duty(case: int) -> dict[str, float]:
 
 def road_duty(road_class: str = "C", speed_kmh: float = 90.0) -> dict[str, float]:
     """RMS force (N) and peak relative speed (m/s) of the electromagnetic suspension on an ISO 8608 road."""
-    from ..vehicle.ride import ride_metrics
-    from ..vehicle.road import iso8608_road
 
     choice("road_class", road_class, ROAD_CLASSES)
     v = positive("speed_kmh", speed_kmh)
@@ -134,10 +136,6 @@ def exposure_minutes(design: Design, rms_force: float, cooling: str, ambient: fl
     """Minutes from a cold start (ambient) until the mean winding (class - 10 K) or the magnet limit is reached at
     ``rms_force`` (N), by the network's transient; ``math.inf`` if the steady state keeps every limit. The loss is
     held at the hot magnets' force constant (conservative: cold magnets need less current)."""
-    from ..machine.design import thermal_geometry
-    from ..machine.magnets import grade
-    from ..machine.thermal import COOLING_PRESETS, transient
-    from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
 
     d = under_duty(design, rms_force, 1.2, cooling, ambient)
     if d.winding_temperature < 400 and max(d.constraints[2:5]) <= 0:
