@@ -135,7 +135,7 @@ def duty(controller: str = "skyhook", mix=ROAD_MIX, reference: str = "natural") 
     bw = Drive(force_constant=act.force_constant(d), resistance=act.resistance(d.winding_temperature),
                inductance=act.inductance, pole_pitch=d.pitch, rated_force=FORCE).bandwidth
     ss = closed_loop(corner.car, ctrl, bw)
-    out = {"t": [], "force": [], "v_rel": [], "deflection": [], "mechanical": []}
+    out: dict[str, list] = {"t": [], "force": [], "v_rel": [], "deflection": [], "mechanical": []}
     for k, v, _ in mix:
         rd = iso8608_road(k, v / 3.6)
         H = frequency_responses(ss, rd.frequencies, ("force", "v_rel", "deflection"))

@@ -105,7 +105,7 @@ class Drive:
         return max_switching_frequency(self.bus_voltage, self.band, self.inductance)
 
 
-def hysteresis_frequency(voltage: np.ndarray, drive: Drive) -> np.ndarray:
+def hysteresis_frequency(voltage: float | np.ndarray, drive: Drive) -> float | np.ndarray:
     """Local device switching frequency of ``drive``'s hysteresis bridges, Hz, at the mean phase voltage
     ``voltage`` (V): :func:`suspension.drive.converter.switching_frequency` with ``e' = u`` (paper eq. (25)
     at ``u = 0``; zero where ``|u| ≥ U``, the bridge saturates and stops switching)."""
@@ -114,8 +114,8 @@ def hysteresis_frequency(voltage: np.ndarray, drive: Drive) -> np.ndarray:
     u = np.asarray(voltage, dtype=float)
     if not np.all(np.isfinite(u)):
         raise ValueError("voltage must be finite")
-    f = switching_frequency(drive.bus_voltage, drive.band, drive.inductance, np.atleast_1d(u))
-    return f.reshape(u.shape) if u.ndim else f[0]
+    f = np.asarray(switching_frequency(drive.bus_voltage, drive.band, drive.inductance, np.atleast_1d(u)))
+    return f.reshape(u.shape) if u.ndim else float(f[0])
 
 
 def _periodic_derivative(y: np.ndarray, dt: float) -> np.ndarray:

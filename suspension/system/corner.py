@@ -345,7 +345,7 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
            "magnet temperature": math.inf if runaway else rise(duty.magnet, magnet_limit),
            "demagnetisation": (knee - margin) / knee if math.isfinite(margin) and knee > 0 else math.inf,
            "sag": st["sag"] / (act.stroke / 2)}
-    binding = max(use, key=use.get)
+    binding = max(use, key=lambda name: use[name])
     return CornerResult(
         corner=corner, road=road_class, speed_kmh=float(v), a_w=_rms(Y["a_s"] * Wk),
         tyre_load_rms=_rms(Y["tyre_load"]), travel_rms=_rms(Y["deflection"]), travel_peak=float(np.abs(x).max()),
