@@ -173,7 +173,7 @@ def drive_power(drive: Drive, t: np.ndarray, force: np.ndarray, v_rel: np.ndarra
         u = R * i + e + L * _periodic_derivative(i, dt)
         usable = U - voltage_drop(i, dev)
         ratio = max(ratio, float(np.max(np.abs(u) / usable)))
-        f = hysteresis_frequency(u, drive)
+        f = np.asarray(hysteresis_frequency(u, drive))
         freqs.append(f.mean())
         loss = bridge_loss(i, f, U, dev, bridge_voltage=u)
         sw = loss - bridge_loss(i, 0.0, U, dev, bridge_voltage=u)
