@@ -96,7 +96,8 @@ def wait_for_pools(log_path: Path, chapters: int, timeout_s: float = 600.0) -> f
 
 #: what a reader sees change: every image (an Output's inline PNG or an Image widget's blob URL) and
 #: the text of outputs and HTML widgets
-SIGNATURE = """() => [...document.querySelectorAll('.jp-OutputArea-output img')].map(i => i.src.length + i.src.slice(-48)).join(',')
+SIGNATURE = """() => [...document.querySelectorAll('.jp-OutputArea-output img')]
+    .map(i => i.src.length + i.src.slice(-48)).join(',')
     + '|' + [...document.querySelectorAll('.widget-output, .widget-html')].map(o => o.innerText.slice(0, 2000)).join('|')"""
 READY = "() => document.querySelectorAll('.jp-OutputArea-output img, .widget-output img').length > 0"
 

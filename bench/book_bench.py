@@ -118,7 +118,8 @@ def widgets() -> None:
     import io
 
     cases = [("ch1 requirements explorer (C)", "vehicle_widgets", "requirements_explorer", "C (N·s/m)", (2000, 4000, 12)),
-             ("ch1 transmissibility explorer (b_s)", "vehicle_widgets", "transmissibility_explorer", "b_s (N·s/m)", (500, 2000, 12)),
+             ("ch1 transmissibility explorer (b_s)", "vehicle_widgets", "transmissibility_explorer", "b_s (N·s/m)",
+              (500, 2000, 12)),
              ("ch2 sizing explorer (d3)", "machine_widgets", "sizing_explorer", "d3 (mm)", (90, 130, 12)),
              ("ch2 FEA explorer (coil NI)", "machine_widgets", "fea_explorer", "coil NI (A·turns)", (500, 2000, 8)),
              ("ch3 drive explorer (speed)", "drive_widgets", "drive_explorer", "speed v (m/s)", (-1, 1, 12)),

@@ -40,9 +40,9 @@ def main(duration: float = 1.0, fixed_duration: float = 0.1) -> None:
     print(f"closed loop, {duration:g} s simulated (CPU s / wall s); fixed step run over {fixed_duration:g} s and scaled")
     print(f"{'road':<12}{'compiled':>18}{'held-theta':>18}{'fixed 1 µs':>18}{'held/comp':>11}{'fixed/comp':>11}")
     for name, road in (("Table II", table_ii_road()), ("Table III-3", table_iii_road(3))):
-        comp, cc, cw = timed(lambda: simulate_loop(road=road, duration=duration))
-        held, hc, hw = timed(lambda: simulate_loop(road=road, duration=duration, method="held-theta"))
-        _, fc, fw = timed(lambda: simulate_loop_fixed_step(road=road, duration=fixed_duration, dt=1e-6))
+        comp, cc, cw = timed(lambda road=road: simulate_loop(road=road, duration=duration))
+        held, hc, hw = timed(lambda road=road: simulate_loop(road=road, duration=duration, method="held-theta"))
+        _, fc, fw = timed(lambda road=road: simulate_loop_fixed_step(road=road, duration=fixed_duration, dt=1e-6))
         scale = duration / fixed_duration
         print(f"{name:<12}{cc:>9.3f} /{cw:>7.3f}{hc:>9.2f} /{hw:>7.2f}{fc * scale:>9.1f} /{fw * scale:>7.1f}"
               f"{hc / cc:>10.0f}×{fc * scale / cc:>10.0f}×")

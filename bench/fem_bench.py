@@ -97,8 +97,8 @@ def kernel_widget_latency(updates=8):
         "from suspension.views.machine_widgets import fea_explorer\nfrom suspension.views.controls import find_sliders\n"
         "v = fea_explorer(); sl = {s.description: s for s in find_sliders(v)}\n")
     code_run = (
-        "ts = []\nfor k in range(%d):\n    t0 = time.perf_counter(); sl['coil NI (A·turns)'].value = 1250 + 25 * k\n"
-        "    ts.append(time.perf_counter() - t0)\nprint('LAT', ' '.join(f'{t:.4f}' for t in ts))\n" % updates)
+        f"ts = []\nfor k in range({updates}):\n    t0 = time.perf_counter(); sl['coil NI (A·turns)'].value = 1250 + 25 * k\n"
+        "    ts.append(time.perf_counter() - t0)\nprint('LAT', ' '.join(f'{t:.4f}' for t in ts))\n")
     km, kc = start_new_kernel(kernel_name="python3")
     try:
         kc.execute_interactive(code_setup, timeout=120, output_hook=lambda m: None)
@@ -127,14 +127,14 @@ def main() -> None:
           f"{'LU-eq':>6} {'N_LU':>4} | {'fast warm':>10} {'LU-eq':>6} {'N_LU':>4} | {'F forms':>9} {'F fast':>9}")
     for h in (COARSE_H, CONVERGED_H):
         lu = laplace_lu_seconds(model, h)
-        t_old, (f_old, n_old, dofs) = best(lambda: forms_solve(model, h))
+        t_old, (f_old, n_old, dofs) = best(lambda h=h: forms_solve(model, h))
 
-        def cold():
+        def cold(h=h):
             clear_cache()
             return solve(model, h)
         t_cold, s_cold = best(cold)
         prev = solve(replace(model, ampere_turns_a=1200.0), h)
-        t_warm, s_warm = best(lambda: solve(replace(model, ampere_turns_a=1251.0), h, cache=False, initial=prev))
+        t_warm, s_warm = best(lambda h=h, prev=prev: solve(replace(model, ampere_turns_a=1251.0), h, cache=False, initial=prev))
         print(f"{1e3 * h:6.1f} {dofs:6d} {lu:8.4f} {t_old:10.3f} {t_old / lu:6.1f} {n_old:4d} | {t_cold:10.3f} "
               f"{t_cold / lu:6.1f} {s_cold.lu_factorizations:4d} | {t_warm:10.3f} {t_warm / lu:6.1f} "
               f"{s_warm.lu_factorizations:4d} | {f_old:9.4f} {s_cold.lorentz_force():9.4f}")

@@ -35,8 +35,8 @@ def main(repeats: int = 3) -> None:
         evaluate_road(name, road)
         evaluate_manoeuvre(name, SCENARIOS["turn"])
     for name in ("skyhook", "lqr+ff"):
-        t_road = best(lambda: evaluate_road(name, two_track_road("C", 20.0)), repeats)
-        t_turn = best(lambda: evaluate_manoeuvre(name, SCENARIOS["turn"]), repeats)
+        t_road = best(lambda name=name: evaluate_road(name, two_track_road("C", 20.0)), repeats)
+        t_turn = best(lambda name=name: evaluate_manoeuvre(name, SCENARIOS["turn"]), repeats)
         print(f"{name:8s} random road {t_road:5.2f} s (limit 1 s)   0.5 g turn {t_turn:5.2f} s (limit 2 s)")
     t0 = time.perf_counter()
     rows()

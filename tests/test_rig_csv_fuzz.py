@@ -35,7 +35,8 @@ WHOLE_FILE = ("the file is empty", "data rows; at least", "no such file")
 def _reference_parse(raw: bytes):
     """An independent reading of what a correct parse must give (UTF-8 text, plain comma split)."""
     text = raw.decode("utf-8-sig") if not raw.startswith((b"\xff\xfe", b"\xfe\xff")) else raw.decode("utf-16")
-    lines = [l for l in text.replace("\r\n", "\n").replace("\r", "\n").split("\n") if l.strip() and not l.lstrip().startswith("#")]
+    lines = [l for l in text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+             if l.strip() and not l.lstrip().startswith("#")]
     header = [h.strip() for h in lines[0].split(",")]
     cols = {c: header.index(c) for c in COLUMNS}
     return {c: np.array([float(l.split(",")[j]) for l in lines[1:]]) for c, j in cols.items()}

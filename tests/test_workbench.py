@@ -43,7 +43,8 @@ def test_on_bin_sine_has_exact_peak():
     assert a[np.argmin(abs(f - 5.0))] == pytest.approx(0.5, rel=1e-3)
 
 
-@pytest.mark.parametrize("t, x, msg", [(np.arange(5.0), np.ones(5), "at least 8"), (np.r_[0, 1, 1, 2, 3, 4, 5, 6, 7.0], np.ones(9), "increasing"),
+@pytest.mark.parametrize("t, x, msg", [(np.arange(5.0), np.ones(5), "at least 8"),
+                                       (np.r_[0, 1, 1, 2, 3, 4, 5, 6, 7.0], np.ones(9), "increasing"),
                                        (np.r_[0, 1, 2, 3, 4, 5, 6, 7, 9.0], np.ones(9), "uniformly")])
 def test_spectrum_rejects_bad_signals(t, x, msg):
     with pytest.raises(ValueError, match=msg):

@@ -361,7 +361,8 @@ def _theme_variables() -> str:
                 k, v = d.split(":", 1)
                 decls[k.strip()] = v.strip()
     body = ";\n  ".join(f"{k}: {v}" for k, v in decls.items())
-    return f"/* copied by tools/make_app.py from pydata-sphinx-theme {pydata_sphinx_theme.__version__} */\n:root {{\n  {body};\n}}\n"
+    return (f"/* copied by tools/make_app.py from pydata-sphinx-theme {pydata_sphinx_theme.__version__} */\n"
+            f":root {{\n  {body};\n}}\n")
 
 
 def write_template(out: Path, chapters: list[tuple[str, str, int]]) -> Path:

@@ -92,7 +92,8 @@ ASSEMBLE = """async ([i, liveNote]) => {
     shown.className = 'hb-print-explorer';
     const head = document.createElement('p');
     head.className = 'hb-print-settings';
-    head.innerHTML = '<b>Explorer, as printed:</b> ' + settings.map(s => s.replace(/&/g, '&amp;').replace(/</g, '&lt;')).join('; ');
+    head.innerHTML = '<b>Explorer, as printed:</b> '
+      + settings.map(s => s.replace(/&/g, '&amp;').replace(/</g, '&lt;')).join('; ');
     shown.appendChild(head);
     const stack = ex.querySelector('.hb-stack');
     const img = stack && stack.querySelector('img');
@@ -104,15 +105,18 @@ ASSEMBLE = """async ([i, liveNote]) => {
       shown.appendChild(copy);
     }
     const nums = stack && (stack.querySelector('.hb-numbers') || stack.querySelector('.hb-msg'));
-    if (nums) { const n = document.createElement('div'); n.className = 'hb-numbers'; n.innerHTML = nums.innerHTML; shown.appendChild(n); }
+    if (nums) {
+      const n = document.createElement('div'); n.className = 'hb-numbers'; n.innerHTML = nums.innerHTML; shown.appendChild(n); }
     const note = ex.querySelector('.hb-note');
-    if (note) { const n = document.createElement('p'); n.className = 'hb-note'; n.innerHTML = note.innerHTML; shown.appendChild(n); }
+    if (note) {
+      const n = document.createElement('p'); n.className = 'hb-note'; n.innerHTML = note.innerHTML; shown.appendChild(n); }
     ex.setAttribute('data-hb-print', '1');
     ex.parentNode.insertBefore(shown, ex);
   }
   // every other widget view of a cell (a live view): its images if it shows any, and one line
   const liveOutputs = new Set();
-  art.querySelectorAll('.cell_output .jupyter-widgets, .cell_output script[type="application/vnd.jupyter.widget-view+json"]').forEach(w => {
+  art.querySelectorAll('.cell_output .jupyter-widgets, '
+                       + '.cell_output script[type="application/vnd.jupyter.widget-view+json"]').forEach(w => {
     if (w.closest('.hb-explorer') || w.closest('.hb-print-explorer')) return;
     const out = w.closest('.output') || w.closest('.cell_output');
     if (out && !out.querySelector('.hb-explorer')) liveOutputs.add(out);
@@ -129,7 +133,8 @@ ASSEMBLE = """async ([i, liveNote]) => {
     out.setAttribute('data-hb-print-live', '1');
     out.parentNode.insertBefore(keep, out);
   }
-  for (const img of art.querySelectorAll('img')) { if (!img.closest('[data-hb-print], [data-hb-print-live]')) img.setAttribute('data-hb-src', await toData(img)); }
+  for (const img of art.querySelectorAll('img')) {
+    if (!img.closest('[data-hb-print], [data-hb-print-live]')) img.setAttribute('data-hb-src', await toData(img)); }
   // headings: ids for the contents and the outline, text without the header links
   const headings = [];
   let j = 0;
@@ -142,7 +147,8 @@ ASSEMBLE = """async ([i, liveNote]) => {
   });
   const clone = art.cloneNode(true);
   clone.querySelectorAll('[data-hb-print], [data-hb-print-live]').forEach(e => e.remove());
-  clone.querySelectorAll('img[data-hb-src]').forEach(e => { e.setAttribute('src', e.getAttribute('data-hb-src')); e.removeAttribute('data-hb-src'); e.removeAttribute('loading'); });
+  clone.querySelectorAll('img[data-hb-src]').forEach(e => {
+    e.setAttribute('src', e.getAttribute('data-hb-src')); e.removeAttribute('data-hb-src'); e.removeAttribute('loading'); });
   clone.querySelectorAll('.headerlink, button, .copybtn, .prev-next-area, .toggle-details__summary .toggle-hidden, '
     + 'details.hide-input > summary, script, .hb-meta, .hb-scroll-hint').forEach(e => e.remove());
   clone.querySelectorAll('.hb-scrolls').forEach(e => e.classList.remove('hb-scrolls'));
@@ -185,7 +191,8 @@ FIT = """() => {
       const z = Math.max(0.45, box / w);
       e.style.zoom = z.toFixed(3);
       n += 1;
-      if (e.tagName === 'PRE' && e.scrollWidth * z > box + 1) { e.style.whiteSpace = 'pre-wrap'; e.style.overflowWrap = 'anywhere'; }
+      if (e.tagName === 'PRE' && e.scrollWidth * z > box + 1) {
+        e.style.whiteSpace = 'pre-wrap'; e.style.overflowWrap = 'anywhere'; }
     }
   });
   return n;
@@ -326,12 +333,16 @@ def build_pdf(site: Path, out: Path, pages: list[str] | None = None, title: str 
                 pg.goto(f"{url}/{path}", wait_until="networkidle")
                 pg.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)", timeout=120000)
                 pg.evaluate("() => window.MathJax && MathJax.startup.promise")
-                n_views = pg.evaluate("() => document.querySelectorAll('script[type=\"application/vnd.jupyter.widget-view+json\"]').length")
+                n_views = pg.evaluate("() => document.querySelectorAll("
+                                      "'script[type=\"application/vnd.jupyter.widget-view+json\"]').length")
                 if n_views:
                     try:
-                        pg.wait_for_function(f"() => document.querySelectorAll('.jupyter-widgets.widget-vbox, .jupyter-widgets.widget-box').length >= {n_views}",
+                        pg.wait_for_function("() => document.querySelectorAll('.jupyter-widgets.widget-vbox, "
+                                             ".jupyter-widgets.widget-box')"
+                                             f".length >= {n_views}",
                                              timeout=30000)
-                        pg.wait_for_function("() => [...document.querySelectorAll('.hb-stack img')].every(i => i.complete)", timeout=30000)
+                        pg.wait_for_function("() => [...document.querySelectorAll('.hb-stack img')].every(i => i.complete)",
+                                             timeout=30000)
                     except PlaywrightTimeout:  # printed as the page shows them; said so
                         warnings.append(f"{path}: not every widget rendered within 30 s")
                 pg.wait_for_timeout(200)
@@ -351,7 +362,8 @@ def build_pdf(site: Path, out: Path, pages: list[str] | None = None, title: str 
         server.shutdown()
         (site / "_pdf_source.html").unlink(missing_ok=True)
     _outline(out, chapters, numbers, info)
-    return {"pdf": str(out), "pages": _page_count(out), "chapters": [c["headings"][0][1] if c["headings"] else "?" for c in chapters],
+    return {"pdf": str(out), "pages": _page_count(out),
+            "chapters": [c["headings"][0][1] if c["headings"] else "?" for c in chapters],
             "seconds": time.perf_counter() - t0, "blocked": blocked, "warnings": warnings, "fitted": fitted}
 
 

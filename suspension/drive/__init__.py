@@ -23,5 +23,6 @@ __all__ = [
     "DriveResult", "HysteresisBridge", "TwoPhaseActuator", "max_switching_frequency",
     "simulate_drive", "simulate_fixed_step", "switching_frequency",
     "DEVICES", "Device", "bridge_loss", "conduction_loss", "switching_loss", "voltage_drop",
-    "current_bandwidth_hz", "current_loop_bandwidth_rad_s", "ripple_body_acceleration", "ripple_force_amplitude", "voltage_budget",
+    "current_bandwidth_hz", "current_loop_bandwidth_rad_s", "ripple_body_acceleration", "ripple_force_amplitude",
+    "voltage_budget",
 ]

@@ -124,4 +124,5 @@ def ripple_body_acceleration(actuator: TwoPhaseActuator, bridge: HysteresisBridg
             "rigid_body_limit": F / p.sprung_mass}
 
 
-__all__ = ["voltage_budget", "current_loop_bandwidth_rad_s", "current_bandwidth_hz", "ripple_force_amplitude", "ripple_body_acceleration"]
+__all__ = ["voltage_budget", "current_loop_bandwidth_rad_s", "current_bandwidth_hz", "ripple_force_amplitude",
+           "ripple_body_acceleration"]

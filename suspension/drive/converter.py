@@ -290,7 +290,7 @@ def simulate_drive(actuator: TwoPhaseActuator = TwoPhaseActuator(), bridge: Hyst
         psi = theta0 + phase_shift
         particular = _phase_solution(act, E, w, psi)
 
-        def ref(t: np.ndarray) -> np.ndarray:
+        def ref(t: np.ndarray, psi=psi) -> np.ndarray:
             return I * np.sin(w * t + psi)
 
         t0, i0 = 0.0, float(ref(0.0))
@@ -301,7 +301,7 @@ def simulate_drive(actuator: TwoPhaseActuator = TwoPhaseActuator(), bridge: Hyst
             p0 = particular(np.array(t0), u)
             c0 = i0 - p0
 
-            def g(t: float, u=u, c0=c0, t0=t0) -> float:
+            def g(t: float, u=u, c0=c0, t0=t0, particular=particular, ref=ref) -> float:
                 return float(particular(np.array(t), u) + c0 * math.exp(-decay * (t - t0)) - ref(np.array(t))
                              - math.copysign(di, u))
 

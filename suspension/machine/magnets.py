@@ -254,5 +254,6 @@ def catalogue_frame(names: list[str] | None = None):
     cat = catalogue()
     rows = [{"grade": g.name, "material": g.material, "Br (T)": g.remanence, "HcB (kA/m)": g.coercivity_b / 1e3,
              "HcJ (kA/m)": g.coercivity_j / 1e3, "T_max (°C)": g.max_temperature, "α Br (%/K)": 100 * g.alpha_br,
-             "β HcJ (%/K)": 100 * g.beta_hcj, "source": g.source} for g in (cat.values() if names is None else [grade(n) for n in names])]
+             "β HcJ (%/K)": 100 * g.beta_hcj, "source": g.source}
+            for g in (cat.values() if names is None else [grade(n) for n in names])]
     return pd.DataFrame(rows).set_index("grade")

@@ -22,12 +22,6 @@ LABELS = {
 
 def comparison_frame(comparisons: dict[str, dict[str, float]]) -> pd.DataFrame:
     """:func:`suspension.system.closed_loop.compare_on_roads`' result as a table: roads in columns, readable rows."""
-    df = pd.DataFrame(comparisons)
-    return df.rename(index=LABELS)
-
-
-def comparison_frame(comparisons: dict[str, dict[str, float]]) -> pd.DataFrame:
-    """:func:`suspension.system.closed_loop.compare_on_roads`' result as a table: roads in columns, readable rows."""
     return pd.DataFrame(comparisons).rename(index=LABELS)
 
 

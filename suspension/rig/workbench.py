@@ -77,7 +77,8 @@ def generator_impedance_damping(force_constant: float, total_resistance: float, 
 def lab_winding_resistance(phase_resistance: float, temperature: float = 20.0, design_temperature: float = 75.0) -> float:
     """Phase resistance (Ω) of a winding rated ``phase_resistance`` at ``design_temperature`` (°C) when it
     is at ``temperature`` (°C), as in a short lab test: ``R ρ(T)/ρ(T_design)`` (annealed copper, IEC 60028)."""
-    return positive("phase_resistance", phase_resistance) * copper_resistivity(temperature) / copper_resistivity(design_temperature)
+    return (positive("phase_resistance", phase_resistance) * copper_resistivity(temperature)
+            / copper_resistivity(design_temperature))
 
 
 def phase_inductance_fea(design=None, h: float = 0.003) -> float:

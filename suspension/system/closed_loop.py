@@ -424,7 +424,7 @@ def _simulate_loop_held(params: QuarterCar, actuator: TwoPhaseActuator, bridge: 
         base = rows @ xp
         offset = np.sign(u) * di  # crossing when i - i* = +Δi (u > 0) or -Δi (u < 0)
 
-        def g(tau: float, ph: int) -> float:
+        def g(tau: float, ph: int, base=base, rv=rv, lam=lam, d=d, offset=offset) -> float:
             return float(base[ph] + (rv[ph] @ (np.exp(lam * tau) * d)).real - offset[ph])
 
         horizon = min(max_interval, duration - t0)

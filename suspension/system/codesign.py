@@ -12,7 +12,8 @@ per corner, comfort ``a_w`` in m/s²).
   current-loop bandwidth), so the duty — force, relative speed and deflection over one period of each road —
   is computed once with a reference corner. A candidate geometry (chapter 6's design vector) is then sized
   for the duty's RMS force and speed over the mix (time-weighted: the thermal time constants are hours, so
-  the winding follows the mean loss of a mixed drive — an assumption a long stretch of the worst road breaks) by :func:`suspension.machine.design.evaluate` (thermal network at the
+  the winding follows the mean loss of a mixed drive — an assumption a long stretch of the worst road breaks)
+  by :func:`suspension.machine.design.evaluate` (thermal network at the
   duty), wound for the bus at the duty's peak force and speed, and billed with the drive model
   (:func:`~suspension.system.control_energy.drive_power`) over the same waveforms. The search is a scrambled
   Sobol sample of the design vector (scipy), deterministic for its seed, over the scalar ``machine.design``
@@ -150,8 +151,8 @@ def duty(controller: str = "skyhook", mix=ROAD_MIX, reference: str = "natural") 
 
 def candidate(topology: str, cooling: str, x, d: Duty, bus_voltage: float = 50.0, ambient: float = AMBIENT) -> dict:
     """One design vector sized for the duty: the design (thermal network at the duty's RMS force and speed),
-    its turns (the most whose phase voltage over the duty's waveforms stays within the bus), its energy per 100 km (Wh) over the mix and
-    whether it keeps every limit (thermal, envelope, steel, bus voltage, stroke)."""
+    its turns (the most whose phase voltage over the duty's waveforms stays within the bus), its energy per 100 km (Wh)
+    over the mix and whether it keeps every limit (thermal, envelope, steel, bus voltage, stroke)."""
     des = evaluate_design(topology, cooling, x, force=d.force_rms, speed=d.speed_rms, ambient=ambient)
     out = {"design": des, "mass": des.total_mass, "energy": math.inf, "feasible": False, "turns": 0}
     if not des.feasible:

@@ -177,7 +177,8 @@ def pareto(road_class: str = "C", speed_kmh: float = 72.0, drive: Drive | None =
     weights ``1/scale²``, comfort and travel weights at their defaults). Each row: ``family``, ``setting``,
     ``a_w`` (m/s²), ``electrical_power_W``, ``tyre_load_rms_N``, ``travel_rms_mm``, ``force_rms_N``,
     ``within_limits``, ``eligible`` (within limits and tyre load ≤ ``max_tyre_load``, N, default 5 % above
-    the passive car's on this road: road holding about as good as the passive car's) and ``on_front``: eligible and no other eligible design has both a lower
+    the passive car's on this road: road holding about as good as the passive car's)
+    and ``on_front``: eligible and no other eligible design has both a lower
     (or equal) ``a_w`` and a lower (or equal) bill, one of them strictly.
     """
     choice("road_class", road_class, ISO8608_CLASSES)

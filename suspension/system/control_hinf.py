@@ -131,7 +131,8 @@ def synthesize(P, nmeas: int = 2, ncon: int = 1, rtol: float = 1e-3, gamma_max: 
     """Bisection on ``γ`` with SLICOT ``SB10FD``, each candidate verified by the closed loop's own norm.
 
     The search starts at ``γ`` = 10 (raised tenfold while infeasible, up to ``gamma_max`` ≤ 1e6) and halves
-    the bracket until its relative width is ``rtol``. Raises ``ValueError`` if no stabilising controller exists below ``gamma_max``.
+    the bracket until its relative width is ``rtol``.
+    Raises ``ValueError`` if no stabilising controller exists below ``gamma_max``.
     """
     import control as ct
     from slycot import sb10fd

@@ -309,7 +309,7 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
     Wk = weighting_gain(f, "Wk")
     duty = _rated(act)
     t_prev = math.inf
-    for it in range(1, MAX_ITERATIONS + 1):
+    for it in range(1, MAX_ITERATIONS + 1):  # noqa: B007 -- the count is reported after the loop
         drive = _drive(act, duty, corner)
         ss = closed_loop(plant, ctrl, drive.bandwidth, kind)
         if not is_stable(ss):

@@ -168,7 +168,8 @@ def _sample_metrics(out: dict, drive: Drive, periodic: bool) -> dict:
             "roll_rms": float(rms(out["roll"])), "pitch_peak": float(np.abs(out["pitch"]).max()),
             "roll_peak": float(np.abs(out["roll"]).max()), "tyre_load_rms": rms(Ft), "travel_peak": np.abs(d).max(axis=1),
             "stroke": np.ptp(d, axis=1), "force_rms": rms(F), "force_peak": np.abs(F).max(axis=1),
-            "powers": powers, "peak_power": float(np.max(np.sum(F * v + drive.resistance * (F / drive.force_constant) ** 2, axis=0))),
+            "powers": powers,
+            "peak_power": float(np.max(np.sum(F * v + drive.resistance * (F / drive.force_constant) ** 2, axis=0))),
             "clipped": out["clipped"], "voltage_ratio": max(p["voltage_ratio"] for p in powers)}
 
 
@@ -206,7 +207,8 @@ def evaluate_road(name: str, road: TwoTrackRoad, car: FullCar = DEFAULT_CAR, dri
             *(f"{k}_{c}" for k in ("force", "v_rel", "deflection", "tyre_load") for c in CORNERS))
     H = frequency_response(loop, f, outs)
     Y = {o: np.einsum("lj,jl->l", H[i], W) for i, o in enumerate(outs)}
-    series = {o: synthesize(road.left, Y[o])[1] for o in outs if not o.startswith("tyre") and o not in ("seat_acc", "roll_acc", "pitch_acc")}
+    series = {o: synthesize(road.left, Y[o])[1] for o in outs
+              if not o.startswith("tyre") and o not in ("seat_acc", "roll_acc", "pitch_acc")}
     t = synthesize(road.left, Y["heave"])[0]
     powers = [corner_power(drive, t, series[f"force_{c}"], series[f"v_rel_{c}"], series[f"deflection_{c}"])
               for c in CORNERS]
@@ -229,7 +231,8 @@ def evaluate_road(name: str, road: TwoTrackRoad, car: FullCar = DEFAULT_CAR, dri
              "tyre_load_rms": np.array([_rms_lines(Y[f"tyre_load_{c}"]) for c in CORNERS]),
              "travel_peak": np.abs(d).max(axis=1), "stroke": np.ptp(d, axis=1),
              "force_rms": np.array([_rms_lines(Y[f"force_{c}"]) for c in CORNERS]), "force_peak": np.abs(F).max(axis=1),
-             "powers": powers, "peak_power": float(np.max(np.sum(F * v + drive.resistance * (F / drive.force_constant) ** 2, axis=0))),
+             "powers": powers,
+            "peak_power": float(np.max(np.sum(F * v + drive.resistance * (F / drive.force_constant) ** 2, axis=0))),
              "clipped": 0.0, "voltage_ratio": ratio, "method": "phasors", "samples": {"t": t, **series}}
     return _finish(m, drive)
 

@@ -97,7 +97,7 @@ def temperature_curve(design: Design, cooling: str, ambient: float = AMBIENT, fo
     forces = np.linspace(50.0, 2000.0, 28) if forces is None else np.asarray(forces, dtype=float)
     if forces.ndim != 1 or forces.size == 0 or forces.size > 400 or np.any(~np.isfinite(forces)) or np.any(forces <= 0):
         raise ValueError("forces must be 1 to 400 positive finite RMS forces (N)")
-    keep, out = [], {"force": [], "current_density": [], "winding": [], "hot_spot": [], "magnet": [], "loss": []}
+    out = {"force": [], "current_density": [], "winding": [], "hot_spot": [], "magnet": [], "loss": []}
     runaway = []
     for f in forces:
         d = under_duty(design, float(f), max_velocity, cooling, ambient)

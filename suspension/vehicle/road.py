@@ -235,7 +235,8 @@ class RandomRoad:
 
     def as_sines(self) -> SumOfSines:
         """The same road as a :class:`SumOfSines` (for the exact response functions)."""
-        return SumOfSines(tuple(Sine(float(a), float(f), float(p)) for a, f, p in zip(self.amplitude, self.frequencies, self.phase)))
+        return SumOfSines(tuple(Sine(float(a), float(f), float(p))
+                                for a, f, p in zip(self.amplitude, self.frequencies, self.phase)))
 
     def profile(self, x: np.ndarray) -> np.ndarray:
         """Height ``z(x)`` (m) at distances ``x`` (m)."""
@@ -291,7 +292,8 @@ def band_psd(road: RandomRoad, dx: float = 0.02, bands_per_octave: int = 3) -> t
     dx = positive("dx", dx)
     if not isinstance(road, RandomRoad):
         raise ValueError("road must be a RandomRoad")
-    if isinstance(bands_per_octave, bool) or not isinstance(bands_per_octave, (int, np.integer)) or not 1 <= bands_per_octave <= 24:
+    if (isinstance(bands_per_octave, bool) or not isinstance(bands_per_octave, (int, np.integer))
+            or not 1 <= bands_per_octave <= 24):
         raise ValueError(f"bands_per_octave must be an integer in 1..24, got {bands_per_octave!r}")
     L = 1.0 / (road.n[1] - road.n[0])
     N = int(round(L / dx))

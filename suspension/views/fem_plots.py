@@ -29,7 +29,8 @@ def _rectangles(model) -> list[tuple[str, float, float, float, float]]:
         out += [("steel", 0, r1, -model.hp / 2, model.hp / 2), ("magnet", 0, r1, model.hp / 2, tau / 2),
                 ("magnet", 0, r1, -tau / 2, -model.hp / 2)]
     else:
-        out += [("steel", 0, model.rod_diameter / 2, -tau / 2, tau / 2), ("magnet", model.rod_diameter / 2, r1, -tau / 2, tau / 2)]
+        out += [("steel", 0, model.rod_diameter / 2, -tau / 2, tau / 2),
+                ("magnet", model.rod_diameter / 2, r1, -tau / 2, tau / 2)]
     s = ((model.shift + tau / 2) % tau) - tau / 2
     for zc in (s - tau / 2, s, s + tau / 2):
         z0, z1 = max(zc - tau / 4, -tau / 2), min(zc + tau / 4, tau / 2)

@@ -209,7 +209,8 @@ def precomputed_explorer(render: Callable[..., tuple[Any, str]], axes: Sequence[
     render : callable
         ``render(**{axis.name: value}) -> (figure, str)``: the figure at one grid setting (a
         matplotlib Figure, rasterised at :data:`style.DPI` and closed here, or its (h, w, 4) uint8
-        pixels) and an HTML snippet of the numbers shown beneath it. An exception at a grid point is shown there as a one-line message.
+        pixels) and an HTML snippet of the numbers shown beneath it.
+        An exception at a grid point is shown there as a one-line message.
     axes : sequence of Axis
         One or two sliders (:data:`MAX_AXES`); at most :data:`MAX_IMAGES` grid points in all.
     note : str

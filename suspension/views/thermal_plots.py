@@ -114,7 +114,7 @@ def plot_fronts(fronts: dict, prototype=None, ax=None, verified=None):
         p = np.array([d.copper_loss for d in f.designs])
         ax.plot(p, m, linestyle="none", marker=TOPOLOGY_MARKER[topology], color=st["color"], ms=5,
                 mfc="none" if topology == "halbach" else st["color"], alpha=0.85)
-    for cooling, st in COOLING_STYLE.items():
+    for _cooling, st in COOLING_STYLE.items():
         ax.plot([], [], color=st["color"], marker="o", linestyle="none", label=st["label"])
     for topology, mk in TOPOLOGY_MARKER.items():
         ax.plot([], [], color="#444", marker=mk, linestyle="none", mfc="none" if topology == "halbach" else "#444",
@@ -143,7 +143,7 @@ def plot_sections(designs: dict, ax=None):
         L = 1e3 * d.length
         Lact = 1e3 * d.coils * d.pitch / 2
         e = (L - Lact) / 2
-        r = lambda v: y + 1e3 * v  # noqa: E731
+        r = lambda v, y=y: y + 1e3 * v  # noqa: E731
         # mover at mid stroke
         Lm = 1e3 * d.poles * d.pitch
         z0 = (L - Lm) / 2

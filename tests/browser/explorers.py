@@ -64,11 +64,12 @@ def check_precomputed(pg, ex, where: str) -> None:
         for a, label in zip(grid["axes"], labels):
             kwargs[a["name"]] = a["values"][a["labels"].index(label)]
         if second[0] is None:  # the page shows the package's refusal: the package must refuse too
-            with pytest.raises(Exception):
+            with pytest.raises(ValueError):
                 fn(**kwargs)
             continue
         result = fn(**kwargs)  # (figure, numbers); extra items (e.g. a solution) are ignored
         fig, expected = result[0], result[1]
         plt.close(fig)
         want = rendered_text(pg, expected)
-        assert norm(second[1]) == norm(want), f"{where}: {render_name} at {kwargs}:\n{norm(second[1])[:400]}\n!=\n{norm(want)[:400]}"
+        assert norm(second[1]) == norm(want), (f"{where}: {render_name} at {kwargs}:\n"
+                                                 f"{norm(second[1])[:400]}\n!=\n{norm(want)[:400]}")

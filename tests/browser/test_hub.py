@@ -87,7 +87,7 @@ def test_two_users_open_one_chapter_each_in_a_server_of_their_own(chromium, hub)
             pg.locator(app_bench.SLIDER).first.wait_for(state="visible", timeout=180000)
             pg.wait_for_function(app_bench.READY, timeout=180000)
             pages.append((user, ctx, pg))
-        for user, ctx, pg in pages:
+        for user, _ctx, pg in pages:
             assert f"/user/{user}/" in pg.url
             before = pg.evaluate(app_bench.SIGNATURE)
             pg.locator(app_bench.SLIDER).first.focus()

@@ -29,7 +29,8 @@ CLIPPED_MATH_JS = """() => {
     const display = m.getAttribute('display') === 'true';
     const box = display ? m : m.parentElement;
     const over = display ? (m.scrollWidth > m.clientWidth + 1 || r.right > right) : r.right > right;
-    if (over && !scroller) out.push((m.getAttribute('aria-label') || m.textContent).slice(0, 60) + ` (${Math.round(r.right)} > ${Math.round(right)})`);
+    if (over && !scroller) out.push((m.getAttribute('aria-label') || m.textContent).slice(0, 60)
+      + ` (${Math.round(r.right)} > ${Math.round(right)})`);
   });
   return out;
 }"""
@@ -155,9 +156,11 @@ def test_scroll_boxes_show_a_cue(chromium, site_url):
             p.textContent = 'x'.repeat(400); document.querySelector('article .cell_output').appendChild(p);
             window.dispatchEvent(new Event('resize')); }""")
         pg.wait_for_timeout(500)
-        cls = pg.evaluate("() => { const p = document.getElementById('hb-wide-test'); return (p.closest('.hb-scrolls') || {}).className || ''; }")
+        cls = pg.evaluate("() => { const p = document.getElementById('hb-wide-test'); "
+                          "return (p.closest('.hb-scrolls') || {}).className || ''; }")
         assert "hb-scrolls" in cls
-        shadow = pg.evaluate("() => getComputedStyle(document.getElementById('hb-wide-test').closest('.hb-scrolls')).backgroundImage")
+        shadow = pg.evaluate("() => getComputedStyle(document.getElementById('hb-wide-test')"
+                             ".closest('.hb-scrolls')).backgroundImage")
         assert "gradient" in shadow
     finally:
         page.close()
@@ -172,7 +175,8 @@ def test_next_link_and_one_search_box(chromium, site_url):
         nxt = pg.locator(".prev-next-area a.right-next")
         assert nxt.count() == 1
         title = nxt.locator(".prev-next-title")
-        lines = title.evaluate("e => Math.round(e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).lineHeight || 20))")
+        lines = title.evaluate("e => Math.round(e.getBoundingClientRect().height"
+                               " / parseFloat(getComputedStyle(e).lineHeight || 20))")
         words = len(re.findall(r"\w+", title.inner_text()))
         assert lines <= max(2, words // 3), f"the Next link's title wraps on {lines} lines for {words} words"
     finally:
@@ -181,7 +185,8 @@ def test_next_link_and_one_search_box(chromium, site_url):
     pg = page.page
     try:
         _open(pg, f"{site_url}/{CHAPTERS[0]}")
-        boxes = pg.evaluate("""() => [...document.querySelectorAll('.search-button-field, form.bd-search, .search-button__button, input[type=search]')]
+        boxes = pg.evaluate("""() => [...document.querySelectorAll(
+            '.search-button-field, form.bd-search, .search-button__button, input[type=search]')]
             .filter(e => e.offsetParent !== null && getComputedStyle(e).visibility !== 'hidden').length""")
         assert boxes == 1, f"{boxes} search boxes at 1400 px"
     finally:

@@ -40,7 +40,8 @@ def _open(pg, url):
 def _wait_widgets(pg, html: str):
     n_views = html.count("application/vnd.jupyter.widget-view+json")
     if n_views:
-        pg.wait_for_function(f"() => document.querySelectorAll('.jupyter-widgets.widget-vbox, .jupyter-widgets.widget-box').length >= {n_views}",
+        pg.wait_for_function("() => document.querySelectorAll('.jupyter-widgets.widget-vbox, .jupyter-widgets.widget-box')"
+                             f".length >= {n_views}",
                              timeout=60000)
     return n_views
 
@@ -241,7 +242,8 @@ def test_voila_slider_recomputes_through_the_package(chromium, voila_url):
     pg.keyboard.press("ArrowRight")  # one step: C = 3050 N·s/m
     expected = requirements_for(table_ii_road(), "start-up", TABLE_I.with_(skyhook_gain=3050.0)).rms_force
     pg.wait_for_function(
-        "(v) => [...document.querySelectorAll('table')].some(t => t.innerText.toLowerCase().includes('rms force') && t.innerText.includes(v))",
+        "(v) => [...document.querySelectorAll('table')]"
+        ".some(t => t.innerText.toLowerCase().includes('rms force') && t.innerText.includes(v))",
         arg=f"{expected:.3f}", timeout=60000)
     pg.wait_for_function("(e) => e.value === '3050'", arg=entry.element_handle(), timeout=10000)
     assert _rms_force(pg) == pytest.approx(expected, abs=1e-3)

@@ -102,7 +102,8 @@ def test_front_axle_of_a_decoupled_car_responds_as_the_quarter_car():
     f = np.array([0.5, 1.2, 3.0, 9.0, 20.0])
     s = 2j * math.pi * f
     u = np.array([1.0, 1.0, 0.0, 0.0, 0.0, 0.0])
-    X = np.linalg.solve(s[:, None, None] * np.eye(14)[None] - A[None], np.broadcast_to(p.B_w @ u, (f.size, 14))[..., None])[..., 0]
+    X = np.linalg.solve(s[:, None, None] * np.eye(14)[None] - A[None],
+                        np.broadcast_to(p.B_w @ u, (f.size, 14))[..., None])[..., 0]
     zs_front = X[:, 0] - c.corner_x[0] * X[:, 1]
     zs_rear = X[:, 0] - c.corner_x[2] * X[:, 1]
     qc = quarter_state_space(c.corner(0), "passive")
@@ -152,8 +153,8 @@ def test_isotropic_coherence_matches_the_integral_of_the_two_dimensional_spectru
     """ρ(n) = ∫ (n² + m²)^{-3/2} cos(2π m B) dm / ∫ (n² + m²)^{-3/2} dm for waviness 2, integrated numerically."""
     B = 1.57
     for n in (0.02, 0.1, 0.3, 1.0):
-        num = quad(lambda m: (n * n + m * m) ** -1.5, 0, np.inf, weight="cos", wvar=2 * math.pi * B)[0]
-        den = quad(lambda m: (n * n + m * m) ** -1.5, 0, np.inf)[0]
+        num = quad(lambda m, n=n: (n * n + m * m) ** -1.5, 0, np.inf, weight="cos", wvar=2 * math.pi * B)[0]
+        den = quad(lambda m, n=n: (n * n + m * m) ** -1.5, 0, np.inf)[0]
         assert isotropic_coherence(np.array([n]), B)[0] == pytest.approx(num / den, rel=1e-6)
     assert isotropic_coherence(np.array([0.0]), B)[0] == 1.0
 

@@ -201,7 +201,7 @@ def newton(problem: FieldProblem, tol: float = 1e-8, max_iter: int = 30, a0: np.
     norm0 = np.linalg.norm(res)
     it, lus = 0, 0
     converged = False
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 -- the count is returned after the loop
         lu = factorize(K)
         lus += 1
         da = lu.solve(-res)

@@ -140,7 +140,8 @@ class TensorP2:
 
     def vector(self, local: np.ndarray, elements: np.ndarray | None = None) -> np.ndarray:
         """Condensed vector from local vectors ``local[i, e]`` (6×E)."""
-        slot, sgn = (self.vec_slot, self.vec_sign) if elements is None else (self.vec_slot[:, elements], self.vec_sign[:, elements])
+        slot, sgn = ((self.vec_slot, self.vec_sign) if elements is None
+                     else (self.vec_slot[:, elements], self.vec_sign[:, elements]))
         return np.bincount(slot.ravel(), weights=(sgn * local).ravel(), minlength=self.n + 1)[:self.n]
 
     def expand(self, a: np.ndarray) -> np.ndarray:

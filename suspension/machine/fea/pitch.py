@@ -110,7 +110,8 @@ class PolePitchModel:
         grade(self.magnet).check_temperature(self.magnet_temperature)
         if self.magnet_model == "nonlinear" and grade(self.magnet).coercivity_j_at(self.magnet_temperature) <= 0:
             raise ValueError(f"magnet_temperature {self.magnet_temperature:g} °C leaves {grade(self.magnet).name} without "
-                             "coercivity: the non-linear magnet model needs H_cJ > 0 (use magnet_model='linear' or a cooler magnet)")
+                             "coercivity: the non-linear magnet model needs H_cJ > 0 "
+                             "(use magnet_model='linear' or a cooler magnet)")
         for name in ("armature_steel", "pole_steel"):
             if not isinstance(getattr(self, name), SteelCurve):
                 raise ValueError(f"{name} must be a SteelCurve")
