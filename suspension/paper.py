@@ -25,14 +25,14 @@ TABLE_II = {
     "peak_power": 65.0,
     "rms_power": 37.0,
 }
-"""Table II: 1.2 Hz, 1-in (25.4 mm) sine road."""
+"""Table II — 1.2 Hz, 1-in (25.4 mm) sine road."""
 
 TABLE_III = {
     1: {"comfort_time_h": 4.0, "max_stroke": 32.0, "peak_force": 350.0, "rms_force": 186.0, "rms_power": 21.0},
     2: {"comfort_time_h": 1.0, "max_stroke": 80.0, "peak_force": 900.0, "rms_force": 451.0, "rms_power": 139.0},
     3: {"comfort_time_h": 1.0 / 60.0, "max_stroke": 160.0, "peak_force": 2000.0, "rms_force": 1041.0, "rms_power": 615.0},
 }
-"""Table III: 1.2 Hz + 9 Hz roads, reduced-comfort exposure time (h) and actuator figures."""
+"""Table III — 1.2 Hz + 9 Hz roads, reduced-comfort exposure time (h) and actuator figures."""
 
 TABLE_IV = {
     "stroke_mm": 160.0,
@@ -42,7 +42,7 @@ TABLE_IV = {
     "max_diameter_mm": 150.0,
     "max_length_mm": 600.0,
 }
-"""Table IV: actuator design parameters."""
+"""Table IV — actuator design parameters."""
 
 TEXT_RMS_FORCE_N = 1050.0
 """Section III quotes 1050 N RMS in steady state, where Table IV says 1000 N."""
@@ -57,7 +57,7 @@ TABLE_VI = {
     "coils": 20,
     "phases": 2,
 }
-"""Table VI: the prototype."""
+"""Table VI — the prototype."""
 
 TABLE_V = {
     "radial": {"diameter": 100.0, "air_gap": 11.0, "flux_density_pole": 0.47, "flux_density_armature": 0.29,
@@ -67,10 +67,10 @@ TABLE_V = {
               "one_pole_flux": 4.15, "fixed_mass_per_coil": 0.85, "moving_mass_per_pole": 1.25,
               "ampere_turns": 1226.0, "force_per_pole": 148.0},
 }
-"""Table V (finite-element analysis, 100 mm actuator): mm, T, mWb, kg, A·turns, N."""
+"""Table V (finite-element analysis, 100 mm actuator) — mm, T, mWb, kg, A·turns, N."""
 
 EQ25 = {"supply_voltage": 50.0, "band": 0.5, "inductance": 5e-3, "switching_frequency": 5000.0}
-"""Section IV-A: U = 50 V, Δi = 0.5 A, L = 5 mH give at most 5 kHz."""
+"""Section IV-A — U = 50 V, Δi = 0.5 A, L = 5 mH give at most 5 kHz."""
 
 EXPERIMENT = {"drum_frequency": 3.28, "drum_amplitude": 8e-3, "equivalent_damping": 1350.0}
-"""Section V: the drum input (Hz, m) and the generator-mode damping (N·s/m)."""
+"""Section V — the drum input (Hz, m) and the generator-mode damping (N·s/m)."""

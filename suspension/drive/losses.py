@@ -4,7 +4,7 @@ The paper's converter (paper Fig. 14) is treated elsewhere as lossless. A real b
 two semiconductors in the phase-current path: the two transistors of one diagonal when the bridge
 delivers power (``u i > 0``), or the two anti-parallel diodes of the other diagonal when it
 returns power (``u i < 0``). Each is modelled by the usual piecewise-linear on-state
-characteristic (Mohan, Undeland and Robbins 2003, ch. 2 and 8):
+characteristic (Mohan, Undeland and Robbins 2003, ch. 2 and 8)::
 
     v_T = v0 + r_on |i|      (transistor),        v_D = vf0 + rf |i|      (diode),
 
@@ -16,7 +16,7 @@ neglected here.
 Switching: in the bipolar hysteresis bridge each switching period turns one diagonal pair on and
 off once; each of the two devices dissipates ``E_on + E_off``. The datasheet gives that energy
 ``e_sw`` at a reference voltage and current; it is scaled linearly with both (the usual
-first-order rule, Mohan et al. 2003, eq. (2-6), ``W = ½ V I (t_on + t_off)``):
+first-order rule, Mohan et al. 2003, eq. (2-6), ``W = ½ V I (t_on + t_off)``)::
 
     P_sw = 2 e_sw (U / v_ref) (|i| / i_ref) f_sw .
 
@@ -118,7 +118,7 @@ DEVICES: dict[str, Device] = {
                      source="International Rectifier IRFB4110PbF datasheet: R_DS(on) 3.7 mΩ typ. at 25 °C × 1.7 "
                             "at 125 °C; t_r 67 ns, t_f 88 ns at 65 V, 75 A → ½VI(t_r+t_f) = 0.38 mJ"),
 }
-"""The two devices compared in the book: a 600 V IGBT (the paper's kind) and a 100 V MOSFET."""
+"""The two devices compared in the book — a 600 V IGBT (the paper's kind) and a 100 V MOSFET."""
 
 
 def _array(name: str, value) -> np.ndarray:

@@ -15,7 +15,7 @@ length) with three coolings (natural convection, forced air, a water jacket) and
 * **optimiser** — pymoo's NSGA-II (blank2020) for the Pareto front of total mass against copper loss,
   with a fixed seed (deterministic); the minimum-mass design is the front's lightest feasible member;
 * **verification** — the lightest front designs per cooling are re-solved by the nonlinear axisymmetric FEA
-  (:func:`~suspension.machine.fea.solve` for the axial and radial movers, :mod:`.fea.halbach` for the
+  (:func:`~suspension.machine.fea.pitch.solve` for the axial and radial movers, :mod:`.fea.halbach` for the
   quasi-Halbach one) at their hot-magnet temperature, the force averaged over commutated positions; a design
   more than 5 % off is corrected (its ampere-turns scaled and its temperatures recomputed) and re-verified,
   and its demagnetisation margin is computed at twice its current. The table's design per cooling is the
@@ -44,12 +44,12 @@ from .sizing import COPPER_DENSITY, COPPER_RESISTIVITY_20C, LAMINATION_DENSITY, 
 from .thermal import COOLINGS, Cooling, ThermalGeometry, ThermalRunaway, iron_loss_bound, steady_state
 
 FORCE = 1000.0
-"""Continuous (RMS) force, N: paper Table IV's steady-state force (*given*)."""
+"""Continuous (RMS) force, N — paper Table IV's steady-state force (*given*)."""
 STROKE = 0.160
 """m, paper Table IV (*given*)."""
 MAX_DIAMETER = 0.150
 MAX_LENGTH = 0.600
-"""Envelope, m: paper Table IV (*given*)."""
+"""Envelope, m — paper Table IV (*given*)."""
 PEAK_SPEED = 1.2
 """m/s, paper Table IV; bounds the iron loss (*given*)."""
 AMBIENT = 40.0
@@ -78,7 +78,7 @@ BOUNDS = {
     "radial": ([0.012, 0.003, 0.02, 2, 0.10, 0.0], [0.060, 0.030, 0.09, 16, 0.60, 1.0]),
     "halbach": ([0.012, 0.003, 0.02, 2, 0.15, 0.3], [0.060, 0.030, 0.09, 16, 0.90, 0.85]),
 }
-"""Design-vector bounds per topology: ``p1`` is ``h_m/τ`` (axial) or ring thickness over mover radius (rings);
+"""Design-vector bounds per topology — ``p1`` is ``h_m/τ`` (axial) or ring thickness over mover radius (rings);
 ``p2`` the radial-segment fraction ``α`` of the pitch (quasi-Halbach; unused otherwise)."""
 
 
@@ -156,7 +156,7 @@ def _geometry(topology: str, x) -> dict:
 
 
 def magnetics(topology: str, geo: dict, remanence: float) -> Magnetics:
-    """The analytical field of the topology for a geometry from :func:`_geometry`."""
+    """The analytical field of the topology for a geometry from ``_geometry``."""
     if topology == "axial":
         return axial_magnetics(geo["r1"], geo["r2"], geo["rwi"], geo["rwo"], geo["hm"], geo["hp"], remanence)
     return ring_magnetics(topology, geo["ri"], geo["r1"], geo["rwi"], geo["rwo"], geo["r2"], geo["tau"], geo["alpha"],
@@ -522,7 +522,7 @@ def prototype_rated(cooling: str = "natural", ambient: float = AMBIENT, magnet: 
 VERIFIED_PER_COOLING = 3
 """How many front designs per cooling the FEA checks in one round."""
 VERIFY_ROUNDS = 4
-"""Rounds of verification: each moves further along the front (heavier, cooler designs) for the coolings
+"""Rounds of verification — each moves further along the front (heavier, cooler designs) for the coolings
 whose checked designs all failed (force, limits or demagnetisation)."""
 
 

@@ -40,7 +40,7 @@ _GAUSS_WINDING = np.polynomial.legendre.leggauss(12)
 HARMONICS = 11
 """Odd harmonics kept in the ring-topology field (the force uses the first; fluxes use all)."""
 COIL_FACTOR = (4 / math.pi) * math.sin(math.pi / 4)
-"""Mean of ``cos(πz/τ)`` over a coil of span ``τ/2`` centred on a pole, times ``2``: ``0.9003 × 2/2``."""
+"""Mean of ``cos(πz/τ)`` over a coil of span ``τ/2`` centred on a pole, times ``2`` — ``0.9003 × 2/2``."""
 
 
 @dataclass(frozen=True)

@@ -37,11 +37,11 @@ from .._validate import finite, non_negative, positive
 from .magnets import MagnetGrade, grade
 
 WINDING_FACTOR = math.sin(math.pi / 4) / (math.pi / 4)
-"""``k_w`` of a coil spanning half a pole pitch: its mean of ``cos(πz/τ)`` over ``|z| < τ/4``."""
+"""``k_w`` of a coil spanning half a pole pitch — its mean of ``cos(πz/τ)`` over ``|z| < τ/4``."""
 MAX_POLES = 200
 """Largest number of poles a sizing returns (beyond, the inputs are not an actuator)."""
 TABLE_IV_LENGTH = 0.600
-"""Table IV's largest length, m: designs longer than this are flagged."""
+"""Table IV's largest length, m — designs longer than this are flagged."""
 TABLE_IV_DIAMETER = 0.150
 """Table IV's largest diameter, m."""
 
@@ -333,7 +333,7 @@ def size_actuator(outer_diameter: float = 0.110, force: float = 1000.0, stroke: 
 
 
 TABLE_V_CURRENT_DENSITY = 7.2e6
-"""A/m², amplitude: *fitted* so that, with a 0.6 fill factor, the 100 mm design carries Table V's
+"""A/m², amplitude — *fitted* so that, with a 0.6 fill factor, the 100 mm design carries Table V's
 1226 A·turns per coil (the paper gives the current, not the density). Not a result."""
 TABLE_V_FITTED = {
     "current_density": {"parameter": "TABLE_V_CURRENT_DENSITY", "value": 7.2, "unit": "A/mm²",

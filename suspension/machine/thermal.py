@@ -186,7 +186,7 @@ class Cooling:
 
 COOLING_PRESETS = {k: Cooling(k) for k in COOLINGS}
 COOLANT_RISE = 10.0
-"""Coolant above ambient when no coolant temperature is given, K (design: a low-temperature loop)."""
+"""Coolant above ambient when no coolant temperature is given, K (design — a low-temperature loop)."""
 
 
 def with_cooling(geometry: ThermalGeometry, cooling: Cooling) -> ThermalGeometry:
@@ -362,7 +362,7 @@ def copper_loss_at(loss_ref: float, temperature: float, reference: float = 20.0)
 
 
 IRON_LOSS_REFERENCE = 2.5
-"""W/kg at 50 Hz and 1.5 T: a bound for 0.5 mm non-oriented steel grades (EN 10106 M250-50A to M270-50A)."""
+"""W/kg at 50 Hz and 1.5 T — a bound for 0.5 mm non-oriented steel grades (EN 10106 M250-50A to M270-50A)."""
 
 
 def iron_loss_bound(armature_mass: float, speed_rms: float, pole_pitch: float, flux_density: float = 1.5) -> float:
@@ -470,8 +470,8 @@ def steady_state(geometry: ThermalGeometry, cooling: Cooling | str = "natural", 
 
     Raises
     ------
-    ThermalRunaway (a ValueError)
-        When no steady state exists below 400 °C.
+    ThermalRunaway
+        A ``ValueError``: when no steady state exists below 400 °C.
     """
     if not isinstance(geometry, ThermalGeometry):
         raise ValueError("geometry must be a ThermalGeometry")

@@ -59,7 +59,7 @@ RESIN = Material("impregnating resin", 0.25, 1200.0, 1100.0,
 LINER = Material("slot liner (aramid paper)", 0.14, 900.0, 1200.0, "design: aramid paper datasheets 0.1-0.15 W/(m K)")
 
 INSULATION_CLASSES = {"B": 130.0, "F": 155.0, "H": 180.0}
-"""Thermal class of the winding insulation: the hot-spot limit, °C (IEC 60085)."""
+"""Thermal class of the winding insulation — the hot-spot limit, °C (IEC 60085)."""
 HOT_SPOT_ALLOWANCE = 10.0
 """K between the hot-spot limit and the mean winding temperature allowed by resistance (IEC 60034-1)."""
 

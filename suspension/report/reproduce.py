@@ -47,7 +47,7 @@ COLUMNS = (
     Column("basis", width=10),
     Column("window", sep=""),
 )
-"""The printed table: paper and ours to 4 significant digits, the deviation in percent."""
+"""The printed table — paper and ours to 4 significant digits, the deviation in percent."""
 
 
 def check_row(row: Row) -> Row:

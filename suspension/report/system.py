@@ -37,7 +37,7 @@ MAX_SPEED_KMH = 250.0
 CAR_RANGES = {"sprung_mass": (50.0, 1500.0, "kg"), "unsprung_mass": (10.0, 300.0, "kg"),
               "spring_stiffness": (1e3, 3e5, "N/m"), "tyre_stiffness": (5e4, 2e6, "N/m"),
               "damping": (0.0, 2e4, "N·s/m"), "skyhook_gain": (0.0, 2e4, "N·s/m")}
-"""Accepted TOML keys and their ranges: a road car's corner, for which the actuators of chapter 6 were sized."""
+"""Accepted TOML keys and their ranges — a road car's corner, for which the actuators of chapter 6 were sized."""
 
 
 def read_car(path: str | Path) -> QuarterCar:

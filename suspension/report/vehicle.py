@@ -62,7 +62,7 @@ def ride_rows() -> list[Row]:
 
 def worst_deviation(rows: list[Row], table: str, quantity: str, window: str = "start-up",
                     cases: tuple[int, ...] = (1, 2, 3)) -> float:
-    """The largest |deviation| (%) from the paper among report ``rows`` (as :func:`requirements_rows` returns)
+    """The largest ``|deviation|`` (%) from the paper among report ``rows`` (as :func:`requirements_rows` returns)
     of ``table`` and ``quantity`` in ``window`` over ``cases``; ``ValueError`` when no row matches."""
     devs = [abs(r["deviation"]) for r in rows if r["table"] == table and r["quantity"] == quantity
             and r["window"] == window and r["case"] in cases and r.get("deviation") is not None]

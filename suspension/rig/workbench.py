@@ -221,7 +221,7 @@ def simulate_rig(mode: str = "generator", road: Road | None = None, duration: fl
 # ------------------------------------------------------------------ measured data
 
 COLUMNS = ("time", "road", "acceleration", "force")
-"""Columns of a workbench file: time (s), road/drum displacement (m), sprung-mass acceleration (m/s²), actuator force (N)."""
+"""Columns of a workbench file — time (s), road/drum displacement (m), sprung-mass acceleration (m/s²), actuator force (N)."""
 
 
 MAX_FILE_BYTES = 256 * 2**20

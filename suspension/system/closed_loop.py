@@ -102,7 +102,7 @@ class LoopResult:
     supply_voltage: float | None = None
     """Bus voltage ``U``, V."""
     device: Device | None = None
-    """The semiconductors whose drops acted in the run (``None``: lossless switches)."""
+    """The semiconductors whose drops acted in the run (``None`` — lossless switches)."""
 
     @property
     def max_device_frequency(self) -> float:
@@ -259,7 +259,7 @@ def _switching_rows(n: int, params: QuarterCar, act: TwoPhaseActuator, s: float,
 
 
 MAX_SAMPLES = 2_000_000
-"""Largest number of output samples of one loop run (memory: samples × state size × 8 bytes)."""
+"""Largest number of output samples of one loop run (memory — samples × state size × 8 bytes)."""
 MAX_EVENTS = 4_000_000
 """Largest number of switching events (both phases) of one loop run."""
 MAX_FIXED_LOOP_STEPS = 2_000_000

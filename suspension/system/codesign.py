@@ -44,7 +44,7 @@ from .corner import Corner, CornerResult, evaluate_cached, law
 from .corner_actuator import DESIGNS, EXTERNAL_INDUCTANCE, bus_turns, per_turn_resistance
 
 ROAD_MIX = (("B", 100.0, 0.5), ("C", 72.0, 0.35), ("D", 50.0, 0.15))
-"""(ISO 8608 class, km/h, share of the distance): half the distance on good roads at 100 km/h, a third on
+"""(ISO 8608 class, km/h, share of the distance) — half the distance on good roads at 100 km/h, a third on
 average roads at 72 km/h, the rest on poor roads at 50 km/h (*design*, not a measured mix; the report's class D
 at 100 km/h is left out because no design keeps the 50 V bus there)."""
 

@@ -10,7 +10,7 @@ python-control and solved with SLICOT; the functions return what the example plo
 * :func:`designs` — the three controllers and their verified ``γ``;
 * :func:`gains` — closed-loop gains road → body acceleration and road → suspension deflection
   against the open loop (passive suspension), at frequencies in rad/s;
-* :func:`bump` — the response to the example's bump ``r(t) = 0.025 (1 - cos 8πt)`` for
+* :func:`bump_response` — the response to the example's bump ``r(t) = 0.025 (1 - cos 8πt)`` for
   ``0 ≤ t ≤ 0.25`` s (5 cm high), zero afterwards, computed exactly (matrix exponentials).
 
 MATLAB cannot be run here; the example's published numbers we compare with are collected in
@@ -36,7 +36,7 @@ BENCHMARK_CAR = QuarterCar(sprung_mass=300.0, unsprung_mass=60.0, spring_stiffne
 """The example's quarter car (its ``m_b, m_w, k_s, k_t, b_s``)."""
 
 ACTUATOR_BANDWIDTH = 60.0
-"""rad/s: the example's nominal actuator ``1/(s/60 + 1)``."""
+"""rad/s — the example's nominal actuator ``1/(s/60 + 1)``."""
 
 BETAS = (0.01, 0.5, 0.99)
 

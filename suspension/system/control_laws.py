@@ -162,7 +162,7 @@ def closed_loop(params: QuarterCar, controller: Controller, bandwidth: float | N
         States ``[z_s, z_u, ż_s, ż_u, (F), x_k...]``, the single input ``z_r`` (m), and the outputs
         :data:`CLOSED_OUTPUTS`; ``road_velocity`` is ``ż_r`` and is only meaningful through
         :func:`suspension.vehicle.response.frequency_response` (its ``D`` entry is zero and it is
-        filled in there as ``jω``; see :func:`road_phasors`).
+        filled in there as ``jω``).
     """
     if not isinstance(params, QuarterCar):
         raise ValueError("params must be a QuarterCar")

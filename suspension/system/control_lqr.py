@@ -164,7 +164,7 @@ def expected_cost(params: QuarterCar, weights: LQRWeights, K: np.ndarray, intens
 
 
 LEVELLING_SAG = 0.09
-"""Largest static sag under :data:`~suspension.system.corner_static.PAYLOAD` a levelled LQR may have, m: half the
+"""Largest static sag under :data:`~suspension.system.corner_static.PAYLOAD` a levelled LQR may have, m — half the
 prototype's 180 mm stroke (paper Table VI), so that a loaded car keeps half its travel each way (*design*)."""
 
 

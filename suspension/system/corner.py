@@ -60,7 +60,7 @@ TEMPERATURE_TOLERANCE = 0.05
 """K: the fixed point stops when the winding temperature moves by less."""
 MAX_ITERATIONS = 30
 RUNAWAY = 400.0
-"""°C: the thermal network's mark of a duty with no steady state (:func:`suspension.machine.design.evaluate`)."""
+"""°C — the thermal network's mark of a duty with no steady state (:func:`suspension.machine.design.evaluate`)."""
 LIMITS = ("stroke", "force", "bus voltage", "winding temperature", "hot spot", "magnet temperature",
           "demagnetisation", "sag")
 """The limits :func:`evaluate` checks, in the order of :attr:`CornerResult.utilisation`."""

@@ -30,7 +30,7 @@ from ..machine.sizing import COPPER_RESISTIVITY_20C, COPPER_TEMPERATURE_COEFFICI
 from ..machine.thermal import COOLINGS
 
 DESIGNS = ("prototype", "natural", "forced-air", "water")
-"""Actuators a corner can carry: the paper's prototype (natural convection) and chapter 6's lightest
+"""Actuators a corner can carry — the paper's prototype (natural convection) and chapter 6's lightest
 verified design per cooling."""
 
 EXTERNAL_INDUCTANCE = 5e-3

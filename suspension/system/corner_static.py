@@ -24,7 +24,7 @@ from .control_laws import MEASUREMENTS, Controller
 GRAVITY = 9.80665
 """Standard gravity, m/s² (ISO 80000-3)."""
 PAYLOAD = 100.0
-"""Payload per corner of the levelling check, kg (*design*: a passenger and luggage on one corner)."""
+"""Payload per corner of the levelling check, kg (*design* — a passenger and luggage on one corner)."""
 
 
 def dc_gains(ctrl: Controller) -> tuple[float, float]:

@@ -108,7 +108,7 @@ class CarLQRWeights:
 
 
 ROAD_CORNER = 2 * math.pi * 0.1
-"""Corner of the road model in the LQR design, rad/s: ``ż_r = -ω_0 z_r + white`` (a design choice; it keeps the
+"""Corner of the road model in the LQR design, rad/s — ``ż_r = -ω_0 z_r + white`` (a design choice; it keeps the
 road's warp, which no corner force can change, a stable mode so that the Riccati equation has a stabilising
 solution)."""
 

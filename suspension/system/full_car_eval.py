@@ -41,7 +41,7 @@ ROW_FIELDS = ("scenario", "controller", "speed_kmh", "a_w_seat", "heave_rms_mm",
 
 ROAD_CLASS = "C"
 ROAD_SPEED_KMH = 72.0
-"""Default random road: ISO 8608 class C at 72 km/h (as chapter 7's comparison)."""
+"""Default random road — ISO 8608 class C at 72 km/h (as chapter 7's comparison)."""
 SIM_RATE = 1000.0
 """Sample rate of the manoeuvre simulations, Hz."""
 
@@ -268,7 +268,7 @@ def evaluate_manoeuvre(name: str, manoeuvre: Manoeuvre, car: FullCar = DEFAULT_C
 @lru_cache(maxsize=128)
 def evaluate(scenario: str, name: str, car: FullCar = DEFAULT_CAR, drive: Drive | None = None,
              road_class: str = ROAD_CLASS, speed_kmh: float = ROAD_SPEED_KMH) -> dict:
-    """Scenario ``scenario`` (:data:`SCENARIO_NAMES`) with controller ``name`` (:data:`CONTROLLERS`); the
+    """Scenario ``scenario`` (:data:`SCENARIO_NAMES`) with controller ``name`` (:data:`~suspension.system.full_car_control.CONTROLLERS`); the
     road scenario on ISO 8608 ``road_class`` at ``speed_kmh`` (km/h), the others at their
     :data:`~suspension.vehicle.two_track.SCENARIOS` settings. Adds ``speed_kmh`` to the metrics. Results are
     cached (the chapter's table and explorer share them): treat the returned dict as read-only."""

@@ -170,7 +170,7 @@ def _sections(name: str, warp=lambda w: w):
 
 
 def weighting_gain(frequency: np.ndarray, name: str = "Wk") -> np.ndarray:
-    """|W(j2πf)| of the ISO 2631-1 weighting ``name`` at ``frequency`` (Hz), from the analog definition.
+    """``|W(j2πf)|`` of the ISO 2631-1 weighting ``name`` at ``frequency`` (Hz), from the analog definition.
 
     Each second-order section ``b(s)/a(s)`` is evaluated in ``s`` below 1 rad/s and in ``1/s`` above
     (numerator and denominator divided by ``s²``), so that no power of ``s`` overflows at any
@@ -240,7 +240,7 @@ def _fs(fs: float) -> float:
 
 
 def weighted_rms_spectral(x: np.ndarray, fs: float, name: str = "Wk") -> float:
-    """``a_w`` computed in the frequency domain: the FFT of ``x`` times |W|, by Parseval (m/s²)."""
+    """``a_w`` computed in the frequency domain: the FFT of ``x`` times ``|W|``, by Parseval (m/s²)."""
     x = _signal(x)
     X = np.fft.rfft(x - x.mean())
     f = np.fft.rfftfreq(x.size, 1.0 / _fs(fs))

@@ -25,7 +25,7 @@ from .road import RandomRoad, Road, as_sum, iso8608_road
 G = 9.81
 """Gravity, m/s²."""
 LIFT_OFF_FLAG = 1 / 3
-"""RMS dynamic tyre load / static load above which a result is flagged: a Gaussian load then
+"""RMS dynamic tyre load / static load above which a result is flagged — a Gaussian load then
 leaves the road more than 0.13 % of the time (three standard deviations)."""
 
 

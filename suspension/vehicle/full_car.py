@@ -77,7 +77,7 @@ PARAMETERS = {
     "seat_x": (0.10, "m", "driver's hip point 1.34 m behind the front axle", "design"),
     "seat_y": (0.37, "m", "left-hand drive: driver 0.37 m left of the centre line", "design"),
 }
-"""Every parameter of the default car: ``(value, unit, source, basis)``; basis ``given`` (from the paper or
+"""Every parameter of the default car — ``(value, unit, source, basis)``; basis ``given`` (from the paper or
 published data) or ``design`` (our choice, with the reason)."""
 
 
@@ -272,7 +272,7 @@ def manoeuvre_loads(car: FullCar) -> np.ndarray:
 OUTPUTS = ("heave", "pitch", "roll", "heave_acc", "pitch_acc", "roll_acc", "seat_acc",
            *(f"deflection_{c}" for c in CORNERS), *(f"v_rel_{c}" for c in CORNERS),
            *(f"tyre_load_{c}" for c in CORNERS), *(f"body_velocity_{c}" for c in CORNERS))
-"""Outputs of :func:`state_space`: m, rad, m/s², rad/s², m/s² at the seat (vertical), m, m/s, N (dynamic
+"""Outputs of :func:`state_space` — m, rad, m/s², rad/s², m/s² at the seat (vertical), m, m/s, N (dynamic
 tyre load ``k_t(z_r - z_u)``, compression positive), m/s (body vertical velocity over each corner)."""
 
 

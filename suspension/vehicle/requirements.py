@@ -31,7 +31,7 @@ from .road import TABLE_III_CASES, Road, SumOfSines, as_sum, table_iii_road
 
 WINDOWS = ("start-up", "steady-state")
 START_UP_DURATION = 1.5
-"""Length of the run from rest used for the book's start-up window, s: the least-squares fit to the
+"""Length of the run from rest used for the book's start-up window, s — the least-squares fit to the
 six RMS rows of paper Table III (basis *fitted*; see :func:`window_identifiability` for the range of
 lengths the tables are consistent with)."""
 STEADY_STATE_SAMPLES = 200_000
@@ -292,7 +292,7 @@ def window_sweep(road: Road, durations: np.ndarray, params: QuarterCar = TABLE_I
 
 
 RMS_ROWS = (("rms_force", "N"), ("rms_power", "W"))
-"""The Table III rows the start-up window is fitted to: RMS force and RMS power of cases 1–3."""
+"""The Table III rows the start-up window is fitted to — RMS force and RMS power of cases 1–3."""
 
 
 def printing_noise(values: list[float], half_unit: float = 0.5) -> float:
@@ -353,12 +353,12 @@ class WindowFit:
         Swept run lengths (s) and the RMS relative deviation of the six RMS rows (-).
     best : float
         Length with the smallest deviation, s (the fitted :data:`START_UP_DURATION`).
-    minima : tuple of (float, float)
+    minima : tuple of float
         Every local minimum below ``threshold``: (length s, deviation -), by increasing deviation.
     threshold : float
         Deviation accepted as consistent with the tables: the printing noise of the six values
         (:func:`printing_noise`), -.
-    consistent : tuple of (float, float)
+    consistent : tuple of float
         Intervals of lengths (s) whose deviation is within ``threshold``.
     """
 

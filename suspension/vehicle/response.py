@@ -35,7 +35,7 @@ class Response:
         Times, s.
     road : ndarray
         Road displacement ``z_r(t)``, m.
-    outputs : dict[str, ndarray]
+    outputs : dict of ndarray
         Every output of :data:`suspension.vehicle.quarter_car.OUTPUTS`, SI units.
     kind : str
         The suspension simulated.

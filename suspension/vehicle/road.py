@@ -18,7 +18,7 @@ import numpy as np
 from .._validate import finite, non_negative, positive
 
 INCH = 0.0254
-"""One inch in metres: the paper's 1-in amplitude is 25.4 mm."""
+"""One inch in metres — the paper's 1-in amplitude is 25.4 mm."""
 MAX_COMPONENTS = 100_000
 """Most sines one road may hold."""
 MAX_FREQUENCY = 1e6
@@ -131,7 +131,7 @@ TABLE_III_CASES = {
     2: ((0.035, 1.2), (0.0015, 9.0)),
     3: ((0.085, 1.2), (0.0025, 9.0)),
 }
-"""Table III road inputs: (amplitude m, frequency Hz) of the body- and wheel-resonance sines."""
+"""Table III road inputs — (amplitude m, frequency Hz) of the body- and wheel-resonance sines."""
 
 
 def table_ii_road() -> SumOfSines:

@@ -17,7 +17,7 @@ from .ride import phasors, synthesize
 from .road import iso8608_road
 
 QUANTITIES = ("force", "v_rel", "deflection")
-"""Outputs whose peaks are sampled: actuator force (N), relative velocity (m/s), deflection (m)."""
+"""Outputs whose peaks are sampled — actuator force (N), relative velocity (m/s), deflection (m)."""
 
 
 def peak_statistics(road_class: str = "C", speed: float = 20.0, kind: str = "electromagnetic",

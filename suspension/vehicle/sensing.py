@@ -76,7 +76,7 @@ class SkyhookSensing:
 
 
 IDEAL = SkyhookSensing(high_pass=0.0, delay=0.0, sample_rate=math.inf, force_bandwidth=math.inf)
-"""The paper's idealisation: perfect absolute velocity, no delay, ideal force."""
+"""The paper's idealisation — perfect absolute velocity, no delay, ideal force."""
 
 
 def _delay_ss(tau: float, order: int):

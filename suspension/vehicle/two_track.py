@@ -172,7 +172,7 @@ SCENARIOS = {
     "turn": Manoeuvre("turn", 72 / 3.6, 0.5),
     "brake": Manoeuvre("brake", 72 / 3.6, 0.8),
 }
-"""Default manoeuvres (design choices): a 30 mm × 0.6 m bump under the left wheels at 36 km/h, a 0.5 g
+"""Default manoeuvres (design choices) — a 30 mm × 0.6 m bump under the left wheels at 36 km/h, a 0.5 g
 left turn and a 0.8 g stop from 72 km/h (each from rest, over 3 s)."""
 
 

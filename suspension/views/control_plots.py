@@ -73,7 +73,7 @@ def plot_bump(responses: dict, axes=None):
 
 
 def plot_comparison(df, axes=None):
-    """Bars of comfort, road holding, travel and energy per controller (:func:`suspension.system.control.comparison`)."""
+    """Bars of comfort, road holding, travel and energy per controller (:func:`suspension.report.control.comparison`)."""
     if axes is None:
         _, axes = style.figure(2, 2, size="tall")
     axes = np.asarray(axes).ravel()

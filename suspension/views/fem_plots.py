@@ -13,7 +13,8 @@ import matplotlib.tri as mtri
 import numpy as np
 from matplotlib.patches import Patch, Rectangle
 
-from ..machine.fea import AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, MAGNET, POLE, ROD, Solution
+from ..machine.fea import AIR, ARMATURE, COIL_A, COIL_B, GAP_LAYER, MAGNET, POLE, ROD
+from ..machine.fea.pitch import Solution
 from ..machine.magnets import MU0, grade, intrinsic_polarization, working_point
 from . import style
 
@@ -58,8 +59,8 @@ def _outline_legend(ax: plt.Axes, model) -> None:
 
 def plot_flux(solution: Solution, ax: plt.Axes | None = None, levels: int = 24, title: str = "",
               vmax: float | None = None, colorbar: bool = True, legend: bool = True) -> plt.Axes:
-    """|B| (colour, T) and flux lines (contours of ``r A_φ`` from the nodal DOFs) over two pole pitches
-    (the second mirrored anti-periodically), with the material outlines. |B| is drawn per cell of the
+    """``|B|`` (colour, T) and flux lines (contours of ``r A_φ`` from the nodal DOFs) over two pole pitches
+    (the second mirrored anti-periodically), with the material outlines. ``|B|`` is drawn per cell of the
     tensor mesh (the mean of its two triangles) and the flux lines are contours of the vertex values."""
     if ax is None:
         _, ax = style.figure(size=(4.2, 6.2))

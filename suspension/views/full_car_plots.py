@@ -18,7 +18,7 @@ CORNER_LABELS = {"FL": "front left", "FR": "front right", "RL": "rear left", "RR
 
 
 MAX_POINTS = 600
-"""Most points drawn per curve (the samples are decimated to it: the figures rasterise faster)."""
+"""Most points drawn per curve (the samples are decimated to it — the figures rasterise faster)."""
 
 
 def _window(samples: dict) -> np.ndarray:

@@ -93,7 +93,7 @@ _VIEW: list[GradeView] = []
 def render_grade(magnet: str = "N35", temperature: float = 20.0):
     """The grade ``magnet`` at ``temperature`` (°C) in the Table V circuit: the figure's pixels (B–H
     curves, knee, load lines and working points) and an HTML table of B_r, H_cJ, B_m, flux per magnet
-    (mWb), force per pole (N) and the margins to the knee (no current, and with :data:`OPPOSING_FIELD`)."""
+    (mWb), force per pole (N) and the margins to the knee (no current, and with ``OPPOSING_FIELD``)."""
     g = grade(magnet)
     T = g.check_temperature(float(temperature))
     d, pc, ref = _design()

@@ -179,7 +179,7 @@ def requirements_frame(req: ActuatorRequirements, published: dict[str, float] | 
 
 
 def comparison_frame(rows: list[dict]) -> pd.DataFrame:
-    """Rows of :func:`suspension.reproduce.report` as a table, one column pair per window, with the basis."""
+    """Rows of :func:`suspension.report.reproduce.report` as a table, one column pair per window, with the basis."""
     out = []
     keys = []
     for r in rows:

@@ -14,7 +14,7 @@ from .controls import columns, guarded, slider
 from .workbench_plots import plot_rig
 
 DURATION, SETTLE = 4.0, 2.0
-"""Run length and start-up transient left out (s): the same as the chapter's table, so that the
+"""Run length and start-up transient left out (s) — the same as the chapter's table, so that the
 explorer's numbers at the paper's setting are the table's."""
 
 

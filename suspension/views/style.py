@@ -82,14 +82,14 @@ def figure(nrows: int = 1, ncols: int = 1, size: str | tuple[float, float] = "wi
     ----------
     nrows, ncols : int
         Grid of axes (positive).
-    size : str or (float, float)
+    size : str or tuple of float
         A key of :data:`FIGSIZE` or an explicit (width, height) in inches.
     **kw
         Passed to :func:`matplotlib.pyplot.subplots` (``sharex``, ``gridspec_kw``, ...).
 
     Returns
     -------
-    (Figure, Axes or ndarray of Axes)
+    tuple of Figure and Axes or ndarray of Axes
     """
     if isinstance(size, str):
         if size not in FIGSIZE:

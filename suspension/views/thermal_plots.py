@@ -217,8 +217,8 @@ def design_table_text(rows: list[dict]) -> str:
 def plot_pitch_flux(solution, ax=None, title: str = ""):
     """Flux lines (contours of ``r A_φ``) and ``|B|`` (T) of one solved pitch, r and z in mm.
 
-    Works for a :class:`~suspension.machine.fea.Solution` and a
-    :class:`~suspension.machine.fea.HalbachSolution` (both carry ``mesh``, ``basis`` and ``A``).
+    Works for a :class:`~suspension.machine.fea.pitch.Solution` and a
+    :class:`~suspension.machine.fea.halbach.HalbachSolution` (both carry ``mesh``, ``basis`` and ``A``).
     """
     if ax is None:
         _, ax = style.figure(size="square")

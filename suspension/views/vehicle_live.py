@@ -24,7 +24,7 @@ class BlitFigure:
     ----------
     fig : matplotlib.figure.Figure
         The figure, fully built (labels, titles, legends).
-    artists : sequence of Artist
+    artists : sequence of matplotlib.artist.Artist
         The artists that change between updates (lines, texts).
     """
 

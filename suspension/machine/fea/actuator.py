@@ -18,7 +18,7 @@ TABLE_V_AMPERE_TURNS = {"axial": 1226.0, "radial": 1025.0}
 RADIAL_RING_THICKNESS = 0.006
 """Radial thickness of the magnet ring of our radial design, m (see :func:`radial_design`)."""
 RADIAL_AIR_GAP = 0.011
-"""Air gap of the radial design, m: taken from Table V (the paper gives no radial sizing rule)."""
+"""Air gap of the radial design, m — taken from Table V (the paper gives no radial sizing rule)."""
 CONVERGED_H = 0.002
 """Mesh size (m) at which the Table V quantities have converged (see the mesh study)."""
 COARSE_H = 0.004

@@ -93,7 +93,7 @@ class FieldProblem:
         in non-linear magnets.
     current_density : ndarray
         ``J_φ`` per element, A/m².
-    steel : sequence of (elements, SteelCurve)
+    steel : sequence of tuple of ndarray and SteelCurve
     magnets : sequence of MagnetGroup
     """
 

@@ -134,7 +134,7 @@ class TensorP2:
 
     def matrix_data(self, local: np.ndarray, elements: np.ndarray | None = None) -> np.ndarray:
         """CSC data of the condensed matrix from local matrices ``local[i, j, e]`` (6×6×E; summed over the elements,
-        optionally only over ``elements``): with :attr:`indices` and :attr:`indptr` it is the sparse matrix."""
+        optionally only over ``elements``): with ``indices`` and ``indptr`` it is the sparse matrix."""
         slot, sgn = (self.slot, self.local_sign) if elements is None else (self.slot[:, elements], self.local_sign[:, elements])
         return np.bincount(slot.ravel(), weights=(sgn * local.reshape(36, -1)).ravel(), minlength=self.nnz + 1)[:self.nnz]
 

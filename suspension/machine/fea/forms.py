@@ -75,11 +75,11 @@ class FormProblem:
     ----------
     basis : skfem.Basis
         P2 basis of the mesh.
-    T : sparse matrix
+    T : scipy.sparse.spmatrix
         Condensation ``A = T a`` (boundary conditions).
     nu_linear, J : ndarray
         Per element: reluctivity (m/H) where linear, current density (A/m²).
-    steel : sequence of (element mask, SteelCurve)
+    steel : sequence of tuple of ndarray and SteelCurve
     nu_magnet, brr, brz : ndarray
         Per element: recoil reluctivity (m/H) and remanence components (T) of the linear magnets (0 elsewhere).
     """

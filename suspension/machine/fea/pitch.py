@@ -325,7 +325,7 @@ class Solution(AxisymmetricField):
         return float(np.mean(np.hypot(br, bz)))
 
     def b_magnitude(self) -> np.ndarray:
-        """|B| per element (mean over its quadrature points), T."""
+        """``|B|`` per element (mean over its quadrature points), T."""
         br, bz = self.flux_density()
         return np.sqrt(br ** 2 + bz ** 2).mean(axis=1)
 

@@ -103,7 +103,7 @@ def force_ripple(model: PolePitchModel, ampere_turns: float, points: int = 17, h
 
     The coils carry ``NI cos θ`` and ``-NI sin θ`` with ``θ = π x/τ`` (Fig. 15), ``x`` over one pitch
     (``points`` positions, endpoint excluded). Returns positions (m), forces (N), mean (N), peak-to-peak
-    (N), ``relative`` = peak-to-peak over |mean| (``None`` when the mean is below 1 % of the largest
+    (N), ``relative`` = peak-to-peak over ``|mean|`` (``None`` when the mean is below 1 % of the largest
     force — the ratio then means nothing) and ``period`` (m), the spatial period of the largest
     harmonic of the force (τ/2 is four times the electrical frequency, since the electrical period is 2τ).
     """
