@@ -268,8 +268,9 @@ def evaluate_manoeuvre(name: str, manoeuvre: Manoeuvre, car: FullCar = DEFAULT_C
 @lru_cache(maxsize=128)
 def evaluate(scenario: str, name: str, car: FullCar = DEFAULT_CAR, drive: Drive | None = None,
              road_class: str = ROAD_CLASS, speed_kmh: float = ROAD_SPEED_KMH) -> dict:
-    """Scenario ``scenario`` (:data:`SCENARIO_NAMES`) with controller ``name`` (:data:`~suspension.system.full_car_control.CONTROLLERS`); the
-    road scenario on ISO 8608 ``road_class`` at ``speed_kmh`` (km/h), the others at their
+    """Scenario ``scenario`` (:data:`SCENARIO_NAMES`) with controller ``name``
+    (:data:`~suspension.system.full_car_control.CONTROLLERS`); the road scenario on ISO 8608 ``road_class``
+    at ``speed_kmh`` (km/h), the others at their
     :data:`~suspension.vehicle.two_track.SCENARIOS` settings. Adds ``speed_kmh`` to the metrics. Results are
     cached (the chapter's table and explorer share them): treat the returned dict as read-only."""
     choice("scenario", scenario, SCENARIO_NAMES)
