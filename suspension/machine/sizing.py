@@ -174,7 +174,7 @@ class ActuatorDesign:
 
     @property
     def active_stroke(self) -> float:
-        """Travel (m) over which every pole stays under the winding: ``coils·τ/2 - poles·τ``."""
+        """Travel (m) over which every pole stays under the winding — ``coils·τ/2 - poles·τ``."""
         return self.coils * self.coil_axial - self.poles * self.pole_pitch
 
     @property

@@ -2,7 +2,7 @@
 physics returns.
 
 It sits above :mod:`suspension.system` and below :mod:`suspension.views`: a report module imports the
-physics (vehicle, machine, drive, rig, system), turns its results into rows (plain ``dict``s of numbers and
+physics (vehicle, machine, drive, rig, system), turns its results into rows (plain ``dict`` objects of numbers and
 strings), and formats them with :mod:`.tables`. No physics module formats a table or builds a report row.
 
 * :mod:`.tables` — the shared formatting: :func:`~.tables.format_table` and :func:`~.tables.as_json`;

@@ -10,7 +10,8 @@
 * ``given`` — the paper's own value fed back in (an input, not a result);
 * ``design`` — a choice of ours (for example rounding to an E12 resistor).
 
-The rows come from the report modules of each domain (:mod:`.vehicle`, :mod:`.drive`, :mod:`.rig`) and
+The rows come from the report modules of each domain (:mod:`~suspension.report.vehicle`,
+:mod:`~suspension.report.drive`, :mod:`~suspension.report.rig`) and
 from :func:`suspension.machine.fea.actuator.table_v_rows`; this module collects, checks and formats them.
 """
 

@@ -49,7 +49,7 @@ average roads at 72 km/h, the rest on poor roads at 50 km/h (*design*, not a mea
 at 100 km/h is left out because no design keeps the 50 V bus there)."""
 
 DISTANCE = 100e3
-"""m: energies are per 100 km."""
+"""Distance the energies are counted over, m (per 100 km)."""
 
 
 def _mix(mix) -> tuple[tuple[str, float, float], ...]:
@@ -108,7 +108,7 @@ class Duty:
 
     @property
     def force_rms(self) -> float:
-        """RMS force over the mix, weighted by the time on each road, N: the thermal duty a design must carry
+        """RMS force over the mix, weighted by the time on each road, N — the thermal duty a design must carry
         (the thermal time constants are hours, so the winding follows the mean loss of a mixed drive)."""
         return self._time_rms(self.force)
 

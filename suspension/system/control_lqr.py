@@ -57,6 +57,8 @@ class LQRWeights:
     force : float
         ``r`` on actuator force, 1/N².
 
+    Notes
+    -----
     The defaults are our design (not from the paper): acceleration counted per 1 m/s², travel
     per 80 mm, tyre load per 1.5 kN and force per 2 kN — on a class C road at 72 km/h this lowers
     ``a_w`` by about a quarter against the passive car for about a quarter more tyre load.

@@ -57,7 +57,7 @@ from .corner_static import PAYLOAD, static_state
 
 DEVICES = ("igbt", "mosfet")
 TEMPERATURE_TOLERANCE = 0.05
-"""K: the fixed point stops when the winding temperature moves by less."""
+"""Tolerance, K — the fixed point stops when the winding temperature moves by less."""
 MAX_ITERATIONS = 30
 RUNAWAY = 400.0
 """°C — the thermal network's mark of a duty with no steady state (:func:`suspension.machine.design.evaluate`)."""

@@ -77,7 +77,7 @@ class Actuator:
 
     @property
     def peak_force(self) -> float:
-        """Largest instantaneous force with a verified demagnetisation margin: twice ``verified_force``, N."""
+        """Largest instantaneous force with a verified demagnetisation margin — twice ``verified_force``, N."""
         return 2.0 * self.verified_force
 
     def per_turn_resistance(self, temperature: float) -> float:
