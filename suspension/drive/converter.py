@@ -142,8 +142,24 @@ class DriveResult:
     ----------
     t : ndarray
         Sample times, s.
-    i_a, i_b, i_a_ref, i_b_ref, u_a, u_b, theta, force, force_reference : ndarray
-        Phase currents (A), references (A), bridge voltages (V), electrical angle (rad), force (N).
+    i_a : ndarray
+        Phase A current, A.
+    i_b : ndarray
+        Phase B current, A.
+    i_a_ref : ndarray
+        Phase A current reference, A.
+    i_b_ref : ndarray
+        Phase B current reference, A.
+    u_a : ndarray
+        Phase A bridge voltage, V.
+    u_b : ndarray
+        Phase B bridge voltage, V.
+    theta : ndarray
+        Electrical angle, rad.
+    force : ndarray
+        Force, N.
+    force_reference : float
+        Constant force reference ``F*``, N (as given to :func:`simulate_drive`).
     switch_times : tuple of ndarray
         Switching instants of phase A and phase B, s.
     """
