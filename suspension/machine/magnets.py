@@ -38,7 +38,8 @@ class MagnetGrade:
 
     Attributes
     ----------
-    name, material : str
+    name : str
+    material : str
     remanence : float
         ``B_r``, T.
     coercivity_b : float
@@ -53,8 +54,10 @@ class MagnetGrade:
         kg/m³.
     max_temperature : float
         Datasheet maximum working temperature, °C.
-    alpha_br, beta_hcj : float
-        Reversible temperature coefficients of ``B_r`` and ``H_cJ``, 1/K.
+    alpha_br : float
+        Reversible temperature coefficient of ``B_r``, 1/K.
+    beta_hcj : float
+        Reversible temperature coefficient of ``H_cJ``, 1/K.
     source : str
         Where the values come from.
     """

@@ -349,8 +349,10 @@ class WindowFit:
 
     Attributes
     ----------
-    durations, deviation : ndarray
-        Swept run lengths (s) and the RMS relative deviation of the six RMS rows (-).
+    durations : ndarray
+        Swept run lengths, s.
+    deviation : ndarray
+        RMS relative deviation of the six RMS rows (-) at each run length.
     best : float
         Length with the smallest deviation, s (the fitted :data:`START_UP_DURATION`).
     minima : tuple of float

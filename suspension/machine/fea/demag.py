@@ -23,8 +23,10 @@ class Demagnetization:
         loss starts about here.
     min_field : float
         Most negative ``H`` along the easy axis in the magnets, A/m.
-    fraction_beyond_knee, fraction_beyond_onset : float
-        Magnet volume fractions (0–1) with ``H`` below ``H_k`` and below the onset field.
+    fraction_beyond_knee : float
+        Magnet volume fraction (0–1) with ``H`` below ``H_k``.
+    fraction_beyond_onset : float
+        Magnet volume fraction (0–1) with ``H`` below the onset field.
     """
 
     temperature: float
