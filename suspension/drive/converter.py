@@ -142,8 +142,24 @@ class DriveResult:
     ----------
     t : ndarray
         Sample times, s.
-    i_a, i_b, i_a_ref, i_b_ref, u_a, u_b, theta, force, force_reference : ndarray
-        Phase currents (A), references (A), bridge voltages (V), electrical angle (rad), force (N).
+    i_a : ndarray
+        Phase A current, A.
+    i_b : ndarray
+        Phase B current, A.
+    i_a_ref : ndarray
+        Phase A current reference, A.
+    i_b_ref : ndarray
+        Phase B current reference, A.
+    u_a : ndarray
+        Phase A bridge voltage, V.
+    u_b : ndarray
+        Phase B bridge voltage, V.
+    theta : ndarray
+        Electrical angle, rad.
+    force : ndarray
+        Force, N.
+    force_reference : float
+        Constant force reference ``F*``, N (as given to :func:`simulate_drive`).
     switch_times : tuple of ndarray
         Switching instants of phase A and phase B, s.
     """
@@ -290,7 +306,7 @@ def simulate_drive(actuator: TwoPhaseActuator = TwoPhaseActuator(), bridge: Hyst
         psi = theta0 + phase_shift
         particular = _phase_solution(act, E, w, psi)
 
-        def ref(t: np.ndarray) -> np.ndarray:
+        def ref(t: np.ndarray, psi=psi) -> np.ndarray:
             return I * np.sin(w * t + psi)
 
         t0, i0 = 0.0, float(ref(0.0))
@@ -301,7 +317,7 @@ def simulate_drive(actuator: TwoPhaseActuator = TwoPhaseActuator(), bridge: Hyst
             p0 = particular(np.array(t0), u)
             c0 = i0 - p0
 
-            def g(t: float, u=u, c0=c0, t0=t0) -> float:
+            def g(t: float, u=u, c0=c0, t0=t0, particular=particular, ref=ref) -> float:
                 return float(particular(np.array(t), u) + c0 * math.exp(-decay * (t - t0)) - ref(np.array(t))
                              - math.copysign(di, u))
 

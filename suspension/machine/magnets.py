@@ -38,7 +38,8 @@ class MagnetGrade:
 
     Attributes
     ----------
-    name, material : str
+    name : str
+    material : str
     remanence : float
         ``B_r``, T.
     coercivity_b : float
@@ -53,8 +54,10 @@ class MagnetGrade:
         kg/m³.
     max_temperature : float
         Datasheet maximum working temperature, °C.
-    alpha_br, beta_hcj : float
-        Reversible temperature coefficients of ``B_r`` and ``H_cJ``, 1/K.
+    alpha_br : float
+        Reversible temperature coefficient of ``B_r``, 1/K.
+    beta_hcj : float
+        Reversible temperature coefficient of ``H_cJ``, 1/K.
     source : str
         Where the values come from.
     """
@@ -254,5 +257,6 @@ def catalogue_frame(names: list[str] | None = None):
     cat = catalogue()
     rows = [{"grade": g.name, "material": g.material, "Br (T)": g.remanence, "HcB (kA/m)": g.coercivity_b / 1e3,
              "HcJ (kA/m)": g.coercivity_j / 1e3, "T_max (°C)": g.max_temperature, "α Br (%/K)": 100 * g.alpha_br,
-             "β HcJ (%/K)": 100 * g.beta_hcj, "source": g.source} for g in (cat.values() if names is None else [grade(n) for n in names])]
+             "β HcJ (%/K)": 100 * g.beta_hcj, "source": g.source}
+            for g in (cat.values() if names is None else [grade(n) for n in names])]
     return pd.DataFrame(rows).set_index("grade")

@@ -57,6 +57,8 @@ class LQRWeights:
     force : float
         ``r`` on actuator force, 1/N².
 
+    Notes
+    -----
     The defaults are our design (not from the paper): acceleration counted per 1 m/s², travel
     per 80 mm, tyre load per 1.5 kN and force per 2 kN — on a class C road at 72 km/h this lowers
     ``a_w`` by about a quarter against the passive car for about a quarter more tyre load.
@@ -164,7 +166,7 @@ def expected_cost(params: QuarterCar, weights: LQRWeights, K: np.ndarray, intens
 
 
 LEVELLING_SAG = 0.09
-"""Largest static sag under :data:`~suspension.system.corner_static.PAYLOAD` a levelled LQR may have, m: half the
+"""Largest static sag under :data:`~suspension.system.corner_static.PAYLOAD` a levelled LQR may have, m — half the
 prototype's 180 mm stroke (paper Table VI), so that a loaded car keeps half its travel each way (*design*)."""
 
 

@@ -57,10 +57,10 @@ from .corner_static import PAYLOAD, static_state
 
 DEVICES = ("igbt", "mosfet")
 TEMPERATURE_TOLERANCE = 0.05
-"""K: the fixed point stops when the winding temperature moves by less."""
+"""Tolerance, K — the fixed point stops when the winding temperature moves by less."""
 MAX_ITERATIONS = 30
 RUNAWAY = 400.0
-"""°C: the thermal network's mark of a duty with no steady state (:func:`suspension.machine.design.evaluate`)."""
+"""°C — the thermal network's mark of a duty with no steady state (:func:`suspension.machine.design.evaluate`)."""
 LIMITS = ("stroke", "force", "bus voltage", "winding temperature", "hot spot", "magnet temperature",
           "demagnetisation", "sag")
 """The limits :func:`evaluate` checks, in the order of :attr:`CornerResult.utilisation`."""
@@ -309,7 +309,7 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
     Wk = weighting_gain(f, "Wk")
     duty = _rated(act)
     t_prev = math.inf
-    for it in range(1, MAX_ITERATIONS + 1):
+    for it in range(1, MAX_ITERATIONS + 1):  # noqa: B007 -- the count is reported after the loop
         drive = _drive(act, duty, corner)
         ss = closed_loop(plant, ctrl, drive.bandwidth, kind)
         if not is_stable(ss):

@@ -30,7 +30,7 @@ from ..machine.sizing import COPPER_RESISTIVITY_20C, COPPER_TEMPERATURE_COEFFICI
 from ..machine.thermal import COOLINGS
 
 DESIGNS = ("prototype", "natural", "forced-air", "water")
-"""Actuators a corner can carry: the paper's prototype (natural convection) and chapter 6's lightest
+"""Actuators a corner can carry — the paper's prototype (natural convection) and chapter 6's lightest
 verified design per cooling."""
 
 EXTERNAL_INDUCTANCE = 5e-3
@@ -77,7 +77,7 @@ class Actuator:
 
     @property
     def peak_force(self) -> float:
-        """Largest instantaneous force with a verified demagnetisation margin: twice ``verified_force``, N."""
+        """Largest instantaneous force with a verified demagnetisation margin — twice ``verified_force``, N."""
         return 2.0 * self.verified_force
 
     def per_turn_resistance(self, temperature: float) -> float:

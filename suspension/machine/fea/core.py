@@ -93,7 +93,7 @@ class FieldProblem:
         in non-linear magnets.
     current_density : ndarray
         ``J_φ`` per element, A/m².
-    steel : sequence of (elements, SteelCurve)
+    steel : sequence of tuple of ndarray and SteelCurve
     magnets : sequence of MagnetGroup
     """
 
@@ -201,7 +201,7 @@ def newton(problem: FieldProblem, tol: float = 1e-8, max_iter: int = 30, a0: np.
     norm0 = np.linalg.norm(res)
     it, lus = 0, 0
     converged = False
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 -- the count is returned after the loop
         lu = factorize(K)
         lus += 1
         da = lu.solve(-res)

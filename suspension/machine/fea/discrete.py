@@ -134,13 +134,14 @@ class TensorP2:
 
     def matrix_data(self, local: np.ndarray, elements: np.ndarray | None = None) -> np.ndarray:
         """CSC data of the condensed matrix from local matrices ``local[i, j, e]`` (6×6×E; summed over the elements,
-        optionally only over ``elements``): with :attr:`indices` and :attr:`indptr` it is the sparse matrix."""
+        optionally only over ``elements``): with ``indices`` and ``indptr`` it is the sparse matrix."""
         slot, sgn = (self.slot, self.local_sign) if elements is None else (self.slot[:, elements], self.local_sign[:, elements])
         return np.bincount(slot.ravel(), weights=(sgn * local.reshape(36, -1)).ravel(), minlength=self.nnz + 1)[:self.nnz]
 
     def vector(self, local: np.ndarray, elements: np.ndarray | None = None) -> np.ndarray:
         """Condensed vector from local vectors ``local[i, e]`` (6×E)."""
-        slot, sgn = (self.vec_slot, self.vec_sign) if elements is None else (self.vec_slot[:, elements], self.vec_sign[:, elements])
+        slot, sgn = ((self.vec_slot, self.vec_sign) if elements is None
+                     else (self.vec_slot[:, elements], self.vec_sign[:, elements]))
         return np.bincount(slot.ravel(), weights=(sgn * local).ravel(), minlength=self.n + 1)[:self.n]
 
     def expand(self, a: np.ndarray) -> np.ndarray:
