@@ -16,8 +16,15 @@ import math
 import numpy as np
 
 from .._validate import choice, finite, positive
-from ..machine.design import (AMBIENT, Design, continuous_rating, load_study, prototype_design, reevaluate,
-                              thermal_geometry)
+from ..machine.design import (
+    AMBIENT,
+    Design,
+    continuous_rating,
+    load_study,
+    prototype_design,
+    reevaluate,
+    thermal_geometry,
+)
 from ..machine.magnets import grade
 from ..machine.thermal import COOLING_PRESETS, COOLINGS, transient
 from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
