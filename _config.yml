@@ -74,7 +74,7 @@ sphinx:
     # Types from other libraries and the standard library cannot link without intersphinx (no network
     # at build time), nor can the words of the NumPy docstring standard
     nitpick_ignore_regex:
-      - ["py:.*", "(numpy|np|scipy|pandas|pd|matplotlib|mpl|plt|ipywidgets|widgets|IPython|traitlets|skfem|control|ct|slycot|pymoo|dask|distributed|magpylib|numba|PIL|pathlib|collections|typing|types|concurrent|dataclasses|io|os|enum)(\\..*)?"]
+      - ["py:.*", "(numpy|np|scipy|pandas|pd|matplotlib|mpl|plt|ipywidgets|widgets|IPython|traitlets|skfem|control|ct|slycot|pymoo|dask|distributed|magpylib|numba|PIL|pathlib|argparse|collections|typing|types|concurrent|dataclasses|io|os|enum)(\\..*)?"]
       - ["py:class", "(ndarray|array_like|array-like|array|scalar|sequence|iterable|callable|mapping|Axes|Figure|DataFrame|Series|Path|Widget)"]
     # author–year in the text ("Martins et al. [2006]") and in the list (book/_ext/bibstyle.py)
     bibtex_reference_style: author_year

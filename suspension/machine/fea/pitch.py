@@ -242,7 +242,7 @@ def _geometry_key(model: PolePitchModel) -> PolePitchModel:
 
 
 @dataclass
-class _PitchMesh:
+class PitchMesh:
     disc: TensorP2
     regions: np.ndarray
     coil_sign: np.ndarray
@@ -250,12 +250,12 @@ class _PitchMesh:
 
 
 @lru_cache(maxsize=24)
-def _pitch_mesh(key: PolePitchModel, h: float, fine_factor: float) -> _PitchMesh:
+def _pitch_mesh(key: PolePitchModel, h: float, fine_factor: float) -> PitchMesh:
     r, z = _lines(key, h, fine_factor)
     disc = TensorP2(r, z, dirichlet_r=(True, True), closure="antiperiodic")
     c = disc.centroids
     phase_a, sign = _coil_pattern(key, c[1])
-    return _PitchMesh(disc=disc, regions=_regions_at(key, c[0], c[1]), coil_sign=sign, coil_phase_a=phase_a)
+    return PitchMesh(disc=disc, regions=_regions_at(key, c[0], c[1]), coil_sign=sign, coil_phase_a=phase_a)
 
 
 @dataclass
@@ -271,7 +271,7 @@ class Solution(AxisymmetricField):
     newton_iterations: int = 0
     seconds: float = 0.0
     lu_factorizations: int = 0
-    _pm: _PitchMesh = field(default=None, repr=False)
+    _pm: PitchMesh = field(default=None, repr=False)
 
     def _region_mask(self, *codes: int) -> np.ndarray:
         return np.isin(self.regions, codes).astype(float)[:, None]
@@ -347,7 +347,7 @@ def _easy_axis(model: PolePitchModel, centroids: np.ndarray) -> tuple[np.ndarray
     return np.ones(centroids.shape[1]), np.zeros(centroids.shape[1])
 
 
-def _magnet_group(model: PolePitchModel, pm: _PitchMesh) -> MagnetGroup | None:
+def _magnet_group(model: PolePitchModel, pm: PitchMesh) -> MagnetGroup | None:
     """The magnets of the pitch with their easy axes, or ``None`` when they are removed."""
     el = np.flatnonzero(pm.regions == MAGNET)
     if el.size == 0 or not model.magnets:
@@ -356,7 +356,7 @@ def _magnet_group(model: PolePitchModel, pm: _PitchMesh) -> MagnetGroup | None:
     return magnet_group(el, er, ez, model.magnet, model.magnet_temperature, model.magnet_model == "nonlinear")
 
 
-def pitch_problem(model: PolePitchModel, pm: _PitchMesh) -> FieldProblem:
+def pitch_problem(model: PolePitchModel, pm: PitchMesh) -> FieldProblem:
     """The :class:`~.core.FieldProblem` of one pitch: materials, magnets and coil currents per element."""
     reg = pm.regions
     nu = np.full(reg.shape, NU0)
