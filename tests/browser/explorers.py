@@ -67,9 +67,10 @@ def check_precomputed(pg, ex, where: str) -> None:
             with pytest.raises(ValueError):
                 fn(**kwargs)
             continue
-        result = fn(**kwargs)  # (figure, numbers); extra items (e.g. a solution) are ignored
+        result = fn(**kwargs)  # (figure or its pixels, numbers); extra items (e.g. a solution) are ignored
         fig, expected = result[0], result[1]
-        plt.close(fig)
+        if isinstance(fig, plt.Figure):  # a blitted explorer returns the pixels of its persistent figure
+            plt.close(fig)
         want = rendered_text(pg, expected)
         assert norm(second[1]) == norm(want), (f"{where}: {render_name} at {kwargs}:\n"
                                                  f"{norm(second[1])[:400]}\n!=\n{norm(want)[:400]}")
