@@ -66,6 +66,19 @@ def rows(car: FullCar = DEFAULT_CAR, scenarios=SCENARIO_NAMES, controllers=CONTR
     return [scenario_row(s, c, car) for s in scenarios for c in controllers]
 
 
+def value(table: list[dict], scenario: str, controller: str, field: str) -> float:
+    """One field of the row of ``scenario`` × ``controller`` in rows of :func:`rows` (units as the field's name)."""
+    found = [r[field] for r in table if r["scenario"] == scenario and r["controller"] == controller]
+    if len(found) != 1:
+        raise ValueError(f"scenario × controller must name one row, found {len(found)} for {scenario!r} × {controller!r}")
+    return float(found[0])
+
+
+def comfort_gain(table: list[dict], scenario: str, controller: str) -> float:
+    """How much ``controller`` lowers the seat's ``a_w_seat`` against the passive car in ``scenario``, %."""
+    return 100.0 * (1.0 - value(table, scenario, controller, "a_w_seat") / value(table, scenario, "passive", "a_w_seat"))
+
+
 def format_table(table: list[dict], columns=ROW_FIELDS) -> str:
     """Rows as fixed-width text columns, numbers right-aligned (:func:`suspension.report.tables.format_table`)."""
     return tables.format_table(table, [tables.Column(c, fmt=str, align=">") for c in columns], rule="")

@@ -75,3 +75,12 @@ def test_a_saturating_road_is_integrated_in_time_with_the_forces_clipped():
     m = evaluate("road", "skyhook", road_class="D", speed_kmh=130.0)
     assert m["method"] == "time integration" and 0 < m["clipped"] < 1 and not m["within_limits"]
     assert "voltage" in m["limits"]
+
+
+def test_comfort_gain_is_the_relative_drop_of_the_seat_value_against_passive():
+    table = [{"scenario": "road", "controller": "passive", "a_w_seat": 0.8},
+             {"scenario": "road", "controller": "skyhook", "a_w_seat": 0.6}]
+    assert rv.comfort_gain(table, "road", "skyhook") == pytest.approx(25.0)
+    assert rv.comfort_gain(table, "road", "passive") == 0.0
+    with pytest.raises(ValueError, match="scenario × controller"):
+        rv.value(table, "turn", "skyhook", "a_w_seat")
