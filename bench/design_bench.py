@@ -3,7 +3,7 @@ run times on this machine, and the light study the chapter reads.
 
     python bench/design_bench.py            # full study (pymoo population 60 × 80 generations), timed
     python bench/design_bench.py --light    # the chapter's light study, timed, without writing it
-    python bench/design_bench.py --record   # recompute the light study and store it (suspension/machine/design_study.json)
+    python bench/design_bench.py --record   # recompute the light study and store it (suspension/machine/design/design_study.json)
     python bench/design_bench.py --dask     # the verification sweep on a local Dask cluster instead of a process pool
 
 Timings are wall-clock seconds (``time.perf_counter``) with ``--workers`` processes (default 2, the machine's cores).
@@ -19,6 +19,7 @@ import pandas as pd
 from suspension.machine import design as dz
 from suspension.machine.design_topology import TOPOLOGIES
 from suspension.machine.thermal import COOLINGS
+from suspension.report.design import design_rows
 
 
 def report(study: dict, label: str, wall: float) -> None:
@@ -30,7 +31,7 @@ def report(study: dict, label: str, wall: float) -> None:
         print("   " + c.ljust(11) + "  ".join(f"{t} {study['fronts'][(t, c)].seconds:5.1f} "
                                              f"({len(study['fronts'][(t, c)].designs)} designs)" for t in TOPOLOGIES))
     print(f"   FEA-checked designs: {len(study.get('checked', []))}")
-    print(pd.DataFrame(dz.design_rows(study)).set_index("cooling").to_string(na_rep="n/a"))
+    print(pd.DataFrame(design_rows(study)).set_index("cooling").to_string(na_rep="n/a"))
     print("   lightest per topology and cooling (analytical, kg):")
     for c in COOLINGS:
         print("   " + c.ljust(11) + "  ".join(

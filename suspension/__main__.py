@@ -18,7 +18,7 @@ import sys
 
 COMMANDS = {
     "reproduce": ("suspension.report.reproduce", "print the paper's numbers beside ours"),
-    "design": ("suspension.machine.design", "print the lightest actuator per cooling beside the prototype"),
+    "design": ("suspension.report.design", "print the lightest actuator per cooling beside the prototype"),
     "control": ("suspension.report.control", "print the controllers' comfort, travel, tyre load and energy"),
     "system": ("suspension.report.system",
                "print the corner as a whole: design × controller × road, from road to battery"),

@@ -32,7 +32,7 @@ import numpy as np
 from scipy.special import ive, kve
 
 from .._validate import choice, positive
-from .magnets import MU0, grade
+from .magnets import MU0
 
 TOPOLOGIES = ("axial", "radial", "halbach")
 _GAUSS_RING = np.polynomial.legendre.leggauss(24)
@@ -183,8 +183,3 @@ def axial_magnetics(mover_radius: float, bore_radius: float, winding_inner: floa
     rm = 0.5 * (winding_inner + winding_outer)
     return Magnetics(force_per_ampere_turn=2 * math.pi * mean_rb * COIL_FACTOR, pole_flux=pole_flux, rod_flux=0.0,
                      gap_field=mean_rb / rm)
-
-
-def magnet_remanence(magnet: str, temperature: float) -> float:
-    """``B_r`` of a catalogue grade at ``temperature`` (°C), T."""
-    return grade(magnet).remanence_at(temperature)

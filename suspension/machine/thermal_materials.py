@@ -13,8 +13,10 @@ Sources
 * Gnielinski 1976 (``gnielinski1976``): turbulent forced convection in tubes and channels.
 * Hashin and Shtrikman 1962: effective transverse conductivity of a fibre composite (the winding:
   round copper wires in resin).
-* IEC 60085 / IEC 60034-1: thermal classes of insulation and the 10 K hot-spot allowance of the
-  resistance method.
+* IEC 60085 / IEC 60034-1: thermal classes of insulation and the limits of temperature rise by resistance
+  per class (A 60 K, E 75 K, B 80 K, F 105 K, H 125 K over a 40 °C coolant), as tabulated by motor makers
+  from IEC 60034-1 (Vascat ID-series operation manual 2019, §3.3.7, classes B, F, H; Eurari, "Motor
+  insulation class", classes A to H).
 """
 
 from __future__ import annotations
@@ -58,10 +60,27 @@ RESIN = Material("impregnating resin", 0.25, 1200.0, 1100.0,
                  "design: epoxy/polyester varnish 0.2-0.3 W/(m K) (Boglietti et al. 2008)")
 LINER = Material("slot liner (aramid paper)", 0.14, 900.0, 1200.0, "design: aramid paper datasheets 0.1-0.15 W/(m K)")
 
-INSULATION_CLASSES = {"B": 130.0, "F": 155.0, "H": 180.0}
+INSULATION_CLASSES = {"A": 105.0, "E": 120.0, "B": 130.0, "F": 155.0, "H": 180.0}
 """Thermal class of the winding insulation — the hot-spot limit, °C (IEC 60085)."""
-HOT_SPOT_ALLOWANCE = 10.0
-"""K between the hot-spot limit and the mean winding temperature allowed by resistance (IEC 60034-1)."""
+RISE_LIMITS = {"A": 60.0, "E": 75.0, "B": 80.0, "F": 105.0, "H": 125.0}
+"""Largest rise of the mean winding temperature over the coolant, measured by resistance, K, per thermal class
+(IEC 60034-1, the limits of temperature rise of indirectly cooled windings, for a coolant at
+:data:`REFERENCE_COOLANT`; *given*). The gap to the class temperature is not one allowance: 5 K for class A,
+10 K for B and F, 15 K for H."""
+REFERENCE_COOLANT = 40.0
+"""°C — the coolant (ambient air) temperature for which IEC 60034-1 states its rise limits (*given*)."""
+
+
+def winding_limit(insulation: str) -> float:
+    """Largest mean winding temperature by resistance for a thermal class, °C: :data:`REFERENCE_COOLANT` plus the
+    class's rise limit (:data:`RISE_LIMITS`), e.g. 145 °C for class F and 165 °C for class H.
+
+    The limit is kept as a temperature whatever the ambient: a hotter ambient leaves a smaller rise, as the
+    standard's reduction of the rise limit for coolants above 40 °C does.
+    """
+    if insulation not in RISE_LIMITS:
+        raise ValueError(f"insulation must be one of {tuple(RISE_LIMITS)}, got {insulation!r}")
+    return REFERENCE_COOLANT + RISE_LIMITS[insulation]
 
 
 def winding_conductivity(fill_factor: float, k_copper: float = COPPER.k, k_resin: float = RESIN.k) -> float:
@@ -91,6 +110,8 @@ _AIR_K = np.array([22.3, 26.3, 30.0, 33.8, 37.3, 40.7, 43.9, 46.9, 49.7, 52.4]) 
 _AIR_NU = np.array([11.44, 15.89, 20.92, 26.41, 32.39, 38.79, 45.57, 52.69, 59.97, 68.10]) * 1e-6   # m²/s
 _AIR_PR = np.array([0.720, 0.707, 0.700, 0.690, 0.686, 0.684, 0.683, 0.685, 0.690, 0.695])
 # incropera2007 Table A.4, air at 1 atm
+AIR_MAX_TEMPERATURE = float(_AIR_T[-1] - 273.15)
+"""°C — the hottest air (film temperature) the property table covers."""
 
 
 @dataclass(frozen=True)
@@ -117,6 +138,9 @@ _WATER_MU = np.array([1652, 855, 528, 365, 274]) * 1e-6            # N s/m²
 _WATER_V = np.array([1.000, 1.003, 1.013, 1.027, 1.044]) * 1e-3    # m³/kg
 _WATER_PR = np.array([12.22, 5.83, 3.42, 2.29, 1.71])
 # incropera2007 Table A.6, saturated liquid water
+WATER_DENSITY = 997.0
+WATER_HEAT = 4179.0
+"""Density (kg/m³) and specific heat (J/(kg K)) of water at 300 K (incropera2007 Table A.6), for the coolant's rise."""
 
 
 def water(temperature: float) -> Fluid:
@@ -130,26 +154,43 @@ def water(temperature: float) -> Fluid:
 
 # ------------------------------------------------------------------ correlations
 
+NATURAL_CORRELATIONS = ("all-range", "laminar")
+"""The forms of Churchill and Chu's natural-convection correlation :func:`natural_convection` offers."""
+LAMINAR_RAYLEIGH = 1e9
+"""Rayleigh number below which the boundary layer on a vertical surface stays laminar (incropera2007 §9.6)."""
+
+
 def natural_convection(surface: float, ambient: float, diameter: float, length: float,
-                       orientation: str = "vertical") -> float:
+                       orientation: str = "vertical", correlation: str = "all-range") -> float:
     """Mean natural-convection coefficient on a cylinder's side, W/(m² K) (Churchill and Chu 1975).
 
-    ``"horizontal"``: ``Nu_D = {0.60 + 0.387 Ra_D^(1/6) / [1 + (0.559/Pr)^(9/16)]^(8/27)}²``
-    (incropera2007 eq. 9.34, ``Ra_D ≤ 1e12``). ``"vertical"``: the vertical-plate form
-    ``Nu_L = {0.825 + 0.387 Ra_L^(1/6) / [1 + (0.492/Pr)^(9/16)]^(8/27)}²`` (eq. 9.26) on the height
-    ``length``. Properties at the film temperature; ``β = 1/T_film``. Surface and ambient in °C.
+    ``correlation="all-range"``: ``"horizontal"``: ``Nu_D = {0.60 + 0.387 Ra_D^(1/6) / [1 + (0.559/Pr)^(9/16)]^(8/27)}²``
+    (incropera2007 eq. 9.34, ``Ra_D ≤ 1e12``); ``"vertical"``: the vertical-plate form
+    ``Nu_L = {0.825 + 0.387 Ra_L^(1/6) / [1 + (0.492/Pr)^(9/16)]^(8/27)}²`` (eq. 9.26) on the height ``length``.
+    ``correlation="laminar"``: below :data:`LAMINAR_RAYLEIGH` Churchill and Chu's laminar forms,
+    ``Nu_L = 0.68 + 0.670 Ra_L^(1/4) / [1 + (0.492/Pr)^(9/16)]^(4/9)`` (vertical, incropera2007 eq. 9.27) and
+    ``Nu_D = 0.36 + 0.518 Ra_D^(1/4) / [1 + (0.559/Pr)^(9/16)]^(4/9)`` (horizontal, churchill1975); above it the
+    all-range form. The all-range form is the slightly higher fit over both regimes, the laminar one the
+    more accurate below ``1e9``. Properties at the film temperature; ``β = 1/T_film``. Surface and ambient in °C.
     """
     Ts, Ta = finite("surface", surface), finite("ambient", ambient)
     D, L = positive("diameter", diameter), positive("length", length)
     if orientation not in ("vertical", "horizontal"):
         raise ValueError(f"orientation must be 'vertical' or 'horizontal', got {orientation!r}")
+    if correlation not in NATURAL_CORRELATIONS:
+        raise ValueError(f"correlation must be one of {NATURAL_CORRELATIONS}, got {correlation!r}")
     film = 0.5 * (Ts + Ta)
     f = air(film)
     dT = max(abs(Ts - Ta), 1e-3)
     scale = D if orientation == "horizontal" else L
     alpha = f.nu / f.pr
     ra = G * dT * scale ** 3 / ((film + 273.15) * f.nu * alpha)
-    if orientation == "horizontal":
+    if correlation == "laminar" and ra <= LAMINAR_RAYLEIGH:
+        if orientation == "horizontal":
+            nu = 0.36 + 0.518 * ra ** 0.25 / (1 + (0.559 / f.pr) ** (9 / 16)) ** (4 / 9)
+        else:
+            nu = 0.68 + 0.670 * ra ** 0.25 / (1 + (0.492 / f.pr) ** (9 / 16)) ** (4 / 9)
+    elif orientation == "horizontal":
         nu = (0.60 + 0.387 * ra ** (1 / 6) / (1 + (0.559 / f.pr) ** (9 / 16)) ** (8 / 27)) ** 2
     else:
         nu = (0.825 + 0.387 * ra ** (1 / 6) / (1 + (0.492 / f.pr) ** (9 / 16)) ** (8 / 27)) ** 2

@@ -11,17 +11,17 @@
 * ``design`` — a choice of ours (for example rounding to an E12 resistor).
 
 The rows come from the report modules of each domain (:mod:`~suspension.report.vehicle`,
-:mod:`~suspension.report.drive`, :mod:`~suspension.report.rig`) and
-from :func:`suspension.machine.fea.actuator.table_v_rows`; this module collects, checks and formats them.
+:mod:`~suspension.report.machine`, :mod:`~suspension.report.drive`, :mod:`~suspension.report.rig`); this module
+collects, checks and formats them.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..machine.fea.actuator import table_v_rows
 from . import tables
 from .drive import converter_rows
+from .machine import table_v_rows
 from .rig import workbench_rows
 from .tables import Column, Row, format_table
 from .vehicle import requirements_rows, ride_rows

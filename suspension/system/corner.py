@@ -60,7 +60,7 @@ TEMPERATURE_TOLERANCE = 0.05
 """Tolerance, K — the fixed point stops when the winding temperature moves by less."""
 MAX_ITERATIONS = 30
 RUNAWAY = 400.0
-"""°C — the thermal network's mark of a duty with no steady state (:func:`suspension.machine.design.evaluate`)."""
+"""°C — the temperatures reported for a duty whose thermal network has no steady state (flagged ``runaway``)."""
 LIMITS = ("stroke", "force", "bus voltage", "winding temperature", "hot spot", "magnet temperature",
           "demagnetisation", "sag")
 """The limits :func:`evaluate` checks, in the order of :attr:`CornerResult.utilisation`."""
@@ -233,7 +233,7 @@ def _drive(act: Actuator, st: _Duty, corner: Corner) -> Drive:
 def _rated(act: Actuator) -> _Duty:
     d = act.design
     return _Duty(d.winding_temperature, d.hot_spot, d.magnet_temperature, d.force_per_ampere_turn, d.copper_loss,
-                 d.winding_temperature >= RUNAWAY)
+                 d.runaway)
 
 
 def _thermal(act: Actuator, corner: Corner, force_rms: float, speed_rms: float, prev: _Duty) -> _Duty:

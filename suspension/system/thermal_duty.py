@@ -18,16 +18,20 @@ import numpy as np
 from .._validate import choice, finite, positive
 from ..machine.design import (
     AMBIENT,
+    THERMAL_CONSTRAINTS,
     Design,
+    FeaRating,
+    binding_thermal_limit,
     continuous_rating,
+    fea_thermal_rating,
     load_study,
     prototype_design,
     reevaluate,
     thermal_geometry,
 )
 from ..machine.magnets import grade
-from ..machine.thermal import COOLING_PRESETS, COOLINGS, transient
-from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
+from ..machine.thermal import COOLANT_RISE, COOLING_PRESETS, COOLINGS, Cooling, steady_state, transient
+from ..machine.thermal_materials import NATURAL_CORRELATIONS, G, air
 from ..vehicle.requirements import requirements_for
 from ..vehicle.ride import ride_metrics
 from ..vehicle.road import iso8608_road, table_iii_road
@@ -82,12 +86,12 @@ def prototype_duties(cooling: str = "natural", ambient: float = AMBIENT,
     rows = []
     for name, duty in duties:
         d = under_duty(base, duty["rms_force"], duty["max_velocity"], cooling, ambient)
-        steady = d.winding_temperature < 400
+        steady = not d.runaway
         rows.append({"duty": name, "rms_force_N": duty["rms_force"], "copper_loss_W": d.copper_loss if steady else None,
                      "winding_C": d.winding_temperature if steady else None,
                      "hot_spot_C": d.hot_spot if steady else None,
                      "magnet_C": d.magnet_temperature if steady else None,
-                     "within_limits": bool(steady and max(d.constraints[2:5]) <= 0)})
+                     "within_limits": bool(steady and max(d.constraints[THERMAL_CONSTRAINTS]) <= 0)})
     return rows
 
 
@@ -96,21 +100,112 @@ def ratings(design: Design, ambient: float = AMBIENT) -> dict[str, Design]:
     return {c: continuous_rating(reevaluate(design, cooling=c, ambient=ambient), ambient) for c in COOLINGS}
 
 
+EMISSIVITIES = (0.9, 0.5, 0.2)
+"""Surface emissivities of the sensitivity of the rating: a painted or anodised skin (0.9, the default of
+:class:`~suspension.machine.thermal.Cooling`, incropera2007 Table A.11), a weathered or oxidised metal (0.5) and
+a bare, lightly oxidised aluminium or steel skin (0.2) — *design* values spanning what a strut may have."""
+
+
+def rating_sensitivity(magnet: str | None = "N35", ambient: float = AMBIENT, emissivities=EMISSIVITIES) -> list[dict]:
+    """The prototype's continuous rating with natural convection for each surface emissivity and each form of
+    the natural-convection correlation (:data:`~suspension.machine.thermal_materials.NATURAL_CORRELATIONS`).
+
+    One row per (correlation, emissivity): ``rating_N`` (N), its change from the default cooling (all-range
+    correlation, ε 0.9) in ``change_pct``, the side's convection and radiation coefficients at the rating
+    (``h_convection``, ``h_radiation``, W/(m² K)), the Rayleigh number on the strut's height (``rayleigh``) and
+    the limit that binds (``limited_by``).
+    """
+    eps = [float(e) for e in emissivities]
+    if not eps or any(not 0 <= e <= 1 for e in eps):
+        raise ValueError(f"emissivities must be values within 0…1, got {emissivities!r}")
+    base = prototype_corrected("natural", ambient, magnet)
+    rows: list[dict] = []
+    for corr in NATURAL_CORRELATIONS:
+        for e in eps:
+            cool = Cooling("natural", emissivity=e, correlation=corr)
+            rated = continuous_rating(base, ambient, cooling=cool)
+            geo = thermal_geometry(rated)
+            st = steady_state(geo, cool, float(rated.copper_loss_20 or 0.0), ambient, 20.0, rated.iron_loss)
+            rows.append({"correlation": corr, "emissivity": e, "rating_N": rated.force,
+                         "h_convection": st.coefficients["side"], "h_radiation": st.coefficients["side_radiation"],
+                         "rayleigh": _rayleigh(st.temperatures["surface"], ambient, geo.length),
+                         "limited_by": binding_thermal_limit(rated)})
+    ref = next((r["rating_N"] for r in rows if r["correlation"] == "all-range" and r["emissivity"] == 0.9),
+               rows[0]["rating_N"])
+    for r in rows:
+        r["change_pct"] = 100 * (r["rating_N"] / ref - 1)
+    return rows
+
+
+def _rayleigh(surface: float, ambient: float, height: float) -> float:
+    """Rayleigh number of natural convection on a vertical surface of ``height`` m (film properties, β = 1/T)."""
+    film = 0.5 * (surface + ambient)
+    f = air(film)
+    return G * abs(surface - ambient) * height ** 3 / ((film + 273.15) * f.nu * (f.nu / f.pr))
+
+
+def prototype_fea_rating(magnet: str | None = "N35", cooling: str = "natural", ambient: float = AMBIENT) -> FeaRating:
+    """The prototype's continuous rating checked by the heat-conduction FEA
+    (:func:`~suspension.machine.design.fea_thermal_rating`): the network's rating, the FEA's magnet and hot-spot
+    temperatures there, and the rating with the FEA's temperatures."""
+    choice("cooling", cooling, COOLINGS)
+    return fea_thermal_rating(prototype_corrected(cooling, ambient, magnet), ambient)
+
+
+CONTACT_GAPS = (0.0, 1e-5, 2e-5, 3e-5)
+"""Equivalent still-air gaps of the armature–jacket contact, m: perfect contact, then 0.01–0.03 mm (*design*
+values: a shrink fit leaves micrometres, a slip fit with a bonding compound a few hundredths of a millimetre)."""
+COOLER_MASS_PER_KW = 1.5
+"""kg of pump, radiator and coolant per kW rejected (*design*, an assumed figure for a small automotive loop: a
+pump of about 0.4 kg and a radiator with its fan and coolant of about 1 kg per kW at a 20–30 K approach)."""
+
+
+def water_sensitivity(design: Design, ambient: float = AMBIENT) -> list[dict]:
+    """A water-cooled design under the jacket's stated assumptions (:class:`~suspension.machine.thermal.Cooling`):
+    the baseline (perfect contact, a uniform sink, no cooler mass), each armature–jacket contact gap of
+    :data:`CONTACT_GAPS`, the coolant warming along one channel at the channel speed, the pump and radiator mass of
+    :data:`COOLER_MASS_PER_KW`, and all three together (a 0.01 mm gap). One row each: the assumption, the winding,
+    hot-spot and magnet temperatures (°C), the coolant's mean rise (K), the total mass (kg), whether every limit
+    holds and the thermal limit that binds.
+    """
+    if design.cooling != "water":
+        raise ValueError(f"design must be water-cooled, got {design.cooling!r}")
+    one_channel = Cooling("water").channel_flow
+    variants = [("baseline: perfect contact, uniform sink, no cooler", Cooling("water"))]
+    variants += [(f"contact gap {1e3 * gap:.2f} mm", Cooling("water", contact_gap=gap)) for gap in CONTACT_GAPS[1:]]
+    variants += [(f"coolant warms along one channel ({6e4 * one_channel:.2f} L/min)",
+                  Cooling("water", coolant_flow=one_channel)),
+                 (f"pump and radiator {COOLER_MASS_PER_KW:g} kg/kW", Cooling("water", cooler_mass_per_kw=COOLER_MASS_PER_KW)),
+                 ("all three (contact gap 0.01 mm)", Cooling("water", contact_gap=CONTACT_GAPS[1], coolant_flow=one_channel,
+                                                        cooler_mass_per_kw=COOLER_MASS_PER_KW))]
+    rows = []
+    for name, cool in variants:
+        d = reevaluate(design, cooling=cool, ambient=ambient)
+        st = steady_state(thermal_geometry(d), cool, float(d.copper_loss_20 or 0.0), ambient, 20.0, d.iron_loss)
+        rows.append({"assumption": name, "winding_C": d.winding_temperature, "hot_spot_C": d.hot_spot,
+                     "magnet_C": d.magnet_temperature, "coolant_rise_K": 2 * (st.coefficients["sink"] - (ambient + COOLANT_RISE)),
+                     "total_mass_kg": d.total_mass, "within_limits": bool(max(d.constraints[THERMAL_CONSTRAINTS]) <= 0),
+                     "limited_by": binding_thermal_limit(d)})
+    return rows
+
+
 def temperature_curve(design: Design, cooling: str, ambient: float = AMBIENT, forces=None,
                       max_velocity: float = 1.2) -> dict[str, np.ndarray]:
     """Steady winding, hot-spot and magnet temperatures (°C) and RMS current density (A/m²) against RMS force (N).
 
-    Points without a steady state below 400 °C are NaN-free: they are dropped and listed in ``runaway``.
+    Points without a steady state (:attr:`~suspension.machine.design.Design.runaway`) are dropped, so the curves
+    hold no infinity, and their forces are listed in ``runaway``.
     """
     choice("cooling", cooling, COOLINGS)
     forces = np.linspace(50.0, 2000.0, 28) if forces is None else np.asarray(forces, dtype=float)
     if forces.ndim != 1 or forces.size == 0 or forces.size > 400 or np.any(~np.isfinite(forces)) or np.any(forces <= 0):
         raise ValueError("forces must be 1 to 400 positive finite RMS forces (N)")
-    out = {"force": [], "current_density": [], "winding": [], "hot_spot": [], "magnet": [], "loss": []}
-    runaway = []
+    out: dict[str, list[float]] = {"force": [], "current_density": [], "winding": [], "hot_spot": [], "magnet": [],
+                                   "loss": []}
+    runaway: list[float] = []
     for f in forces:
         d = under_duty(design, float(f), max_velocity, cooling, ambient)
-        if d.winding_temperature >= 400:
+        if d.runaway:
             runaway.append(float(f))
             continue
         out["force"].append(float(f))
@@ -130,7 +225,7 @@ def force_at_current_density(design: Design, current_density: float) -> float:
     if j > 40e6:
         raise ValueError(f"current_density must be at most 40 A/mm² (4e7 A/m²), got {current_density!r}")
     # force ∝ ampere-turns ∝ current density at fixed geometry; KΦ depends on the magnet temperature, so
-    # two passes at the temperature of the previous guess
+    # three passes, each at the temperatures of the previous force
     f = design.force * j / design.current_density_rms
     for _ in range(3):
         d = reevaluate(design, force=f)
@@ -140,16 +235,17 @@ def force_at_current_density(design: Design, current_density: float) -> float:
 
 def exposure_minutes(design: Design, rms_force: float, cooling: str, ambient: float = AMBIENT,
                      t_max: float = 4 * 3600.0) -> float:
-    """Minutes from a cold start (ambient) until the mean winding (class - 10 K) or the magnet limit is reached at
-    ``rms_force`` (N), by the network's transient; ``math.inf`` if the steady state keeps every limit. The loss is
-    held at the hot magnets' force constant (conservative: cold magnets need less current)."""
+    """Minutes from a cold start (ambient) until the mean winding limit
+    (:attr:`~suspension.machine.design.Design.winding_limit`) or the magnet limit is reached at ``rms_force`` (N),
+    by the network's transient; ``math.inf`` if the steady state keeps every limit. The loss is held at the hot
+    magnets' force constant (conservative: cold magnets need less current)."""
 
     d = under_duty(design, rms_force, 1.2, cooling, ambient)
-    if d.winding_temperature < 400 and max(d.constraints[2:5]) <= 0:
+    if not d.runaway and max(d.constraints[THERMAL_CONSTRAINTS]) <= 0:
         return math.inf
     t = np.linspace(0.0, positive("t_max", t_max), 241)
     loss20 = d.copper_loss_20
     tr = transient(thermal_geometry(d), COOLING_PRESETS[cooling], t, loss20, ambient, 20.0, d.iron_loss)
-    over = np.flatnonzero((tr.temperatures["winding"] > d.insulation_limit - HOT_SPOT_ALLOWANCE)
+    over = np.flatnonzero((tr.temperatures["winding"] > d.winding_limit)
                           | (tr.temperatures["mover"] > grade(d.magnet).max_temperature))
     return float(t[over[0]] / 60.0) if over.size else math.inf

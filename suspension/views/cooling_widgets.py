@@ -9,9 +9,8 @@ import io
 import ipywidgets as w
 import matplotlib.pyplot as plt
 
-from ..machine.design import AMBIENT
+from ..machine.design import AMBIENT, THERMAL_CONSTRAINTS
 from ..machine.thermal import COOLINGS
-from ..machine.thermal_materials import HOT_SPOT_ALLOWANCE
 from ..system.thermal_duty import (
     ROAD_CLASSES,
     force_at_current_density,
@@ -45,20 +44,20 @@ def render_duty(cooling: str = "natural", road_class: str = "C", ambient: float 
     rows = []
     for label, d, force in ((f"road {road_class}, {speed_kmh:g} km/h", at_road, duty["rms_force"]),
                             (f"{current_density:g} A/mm²", at_j, f_j)):
-        steady = d.winding_temperature < 400
+        steady = not d.runaway
         if steady:
             marks[label] = (d.current_density_rms, d.winding_temperature)
-        ok = steady and max(d.constraints[2:5]) <= 0
+        ok = steady and max(d.constraints[THERMAL_CONSTRAINTS]) <= 0
         rows.append(f"<tr><td>{html.escape(label)}</td><td>{_fmt(force)}</td><td>{_fmt(d.current_density_rms / 1e6, 2)}</td>"
                     + (f"<td>{_fmt(d.copper_loss)}</td><td>{_fmt(d.winding_temperature)}</td><td>{_fmt(d.hot_spot)}</td>"
                        f"<td>{_fmt(d.magnet_temperature)}</td>" if steady else
-                       "<td colspan=4>no steady state below 400 °C (thermal runaway)</td>")
+                       "<td colspan=4>no steady state (thermal runaway)</td>")
                     + f"<td>{'yes' if ok else '<b>no</b>'}</td></tr>")
     plot_duty(curve, cooling, {"insulation": base.insulation_limit, "magnet": base.magnet_limit}, marks, ax)
     head = ("<table><tr><th>operating point</th><th>RMS force (N)</th><th>J RMS (A/mm²)</th><th>copper loss (W)</th>"
             "<th>winding (°C)</th><th>hot spot (°C)</th><th>magnets (°C)</th><th>within limits</th></tr>")
-    note = (f"<p>Limits: winding mean ≤ {base.insulation_limit - HOT_SPOT_ALLOWANCE:.0f} °C and hot spot ≤ "
-            f"{base.insulation_limit:.0f} °C (class F), {magnet} magnets ≤ {base.magnet_limit:.0f} °C; ambient "
+    note = (f"<p>Limits: winding mean ≤ {base.winding_limit:.0f} °C and hot spot ≤ "
+            f"{base.insulation_limit:.0f} °C (class {base.insulation}), {magnet} magnets ≤ {base.magnet_limit:.0f} °C; ambient "
             f"{ambient:g} °C.</p>")
     return fig, head + "".join(rows) + "</table>" + note
 

@@ -22,7 +22,6 @@ from .actuator import (
                     radial_design,
                     table_v_model,
                     table_v_quantities,
-                    table_v_rows,
 )
 from .core import AxisymmetricField, ConvergenceError, FieldProblem, MagnetGroup, magnet_group, newton
 from .demag import Demagnetization, demagnetization, onset_field
@@ -64,6 +63,6 @@ __all__ = [
     "MoverModel", "detent_curve", "mover_force",
     "COARSE_H", "CONVERGED_H", "RADIAL_AIR_GAP", "RADIAL_RING_THICKNESS", "TABLE_V_AMPERE_TURNS",
     "custom_model", "force_vs_current", "force_vs_position", "mesh_study", "prototype_force_curve",
-    "radial_design", "table_v_model", "table_v_quantities", "table_v_rows",
+    "radial_design", "table_v_model", "table_v_quantities",
     "studies",
 ]

@@ -137,11 +137,62 @@ def test_cooling_ranking(proto_geometry):
     assert w["water"] < w["forced-air"] < w["natural"]
 
 
-def test_copper_resistance_feedback_and_runaway(proto_geometry):
+def test_copper_resistance_feedback(proto_geometry):
     s = steady_state(proto_geometry, "natural", 150.0, 40.0, loss_temperature=20.0)
     assert s.copper_loss > 150.0 * (1 + COPPER_TEMPERATURE_COEFFICIENT * 60)   # hot copper dissipates more
+
+
+def _fixed_point_residual(geometry, state, cooling="natural"):
+    """How far a steady state is from its own fixed point: the network solved once with the coefficients taken
+    afresh at the state's own surface temperatures must return those temperatures (K)."""
+    from suspension.machine.thermal import COOLING_PRESETS, solve_network, surface_coefficients, with_cooling
+
+    g = with_cooling(geometry, COOLING_PRESETS[cooling])
+    T = state.temperatures
+    coeff = surface_coefficients(g, COOLING_PRESETS[cooling], T["surface"], T["end cap"], state.ambient)
+    _, info, nodes, _ = solve_network(g, COOLING_PRESETS[cooling], 1.0, 20.0, state.ambient, state.iron_loss, coeff)
+    loss_20 = state.copper_loss / (1 + COPPER_TEMPERATURE_COEFFICIENT * (T["winding"] - 20))
+    _, info, nodes, _ = solve_network(g, COOLING_PRESETS[cooling], loss_20, 20.0, state.ambient, state.iron_loss,
+                                      coeff)
+    return max(abs(nodes[info["outer"]] - T["surface"]), abs(nodes[info["parts"]["end cap"]["mean"]] - T["end cap"]))
+
+
+@pytest.mark.parametrize("loss", [300.0, 400.0, 500.0, 600.0])
+def test_natural_convection_converges_to_its_fixed_point_at_high_loss(proto_geometry, loss):
+    """The prototype with natural convection has a steady state at 300-600 W (at 20 °C): the runaway decision is
+    taken on the fixed point, not on the first guess of the surface coefficients (ambient + 20 K), whose solution
+    puts the winding above 700 °C at 400 W. The state found is a fixed point of the coefficients,
+    its energy balances, and the winding gets hotter with the loss."""
+    s = steady_state(proto_geometry, "natural", loss, 40.0, loss_temperature=20.0)
+    assert _fixed_point_residual(proto_geometry, s) < 1e-3
+    assert s.heat_to_side + s.heat_to_caps == pytest.approx(s.copper_loss, rel=1e-7)
+    assert s.copper_loss == pytest.approx(copper_loss_at(loss, s.winding, 20.0), rel=1e-9)
+    lower = steady_state(proto_geometry, "natural", loss - 50.0, 40.0, loss_temperature=20.0)
+    assert s.winding > lower.winding + 10.0
+    # an independent fixed-point computation of the review of chapter 6 (started at 250 °C): 187.6 °C at 300 W,
+    # 238, 288 and 338 °C at 400, 500 and 600 W
+    assert s.winding == pytest.approx({300.0: 187.6, 400.0: 238.0, 500.0: 288.0, 600.0: 338.0}[loss], abs=1.5)
+
+
+def test_runaway_when_the_copper_loss_outgrows_the_best_possible_conduction(proto_geometry):
+    """10 kW (at 20 °C) in the water-cooled prototype: the loss grows by α P = 39 W/K, more than the network can
+    conduct from the winding even with ideal surfaces (coefficients of 1e7 W/(m² K) everywhere, so only the
+    internal conduction is left): no temperature can balance it."""
+    from suspension.machine.thermal import COOLING_PRESETS, solve_network, with_cooling
+
+    water = COOLING_PRESETS["water"]
+    g = with_cooling(proto_geometry, water)
+    ideal = {"side": 1e7, "side_radiation": 0.0, "cap": 1e7, "cap_radiation": 0.0, "sink": 50.0}
+    _, info, nodes, _ = solve_network(g, water, 0.0, 20.0, 40.0, 1.0, ideal)
+    Gm = solve_network(g, water, 0.0, 20.0, 40.0, 0.0, ideal)[3]
+    e = np.zeros(len(Gm))
+    w = info["parts"]["winding"]["mean"]
+    e[w] = 1.0
+    best = 2 / np.linalg.solve(Gm, e)[w]                  # W/K from the winding (whole actuator, half model × 2)
+    growth = 1e4 * COPPER_TEMPERATURE_COEFFICIENT
+    assert growth > best
     with pytest.raises(ThermalRunaway, match="no steady state"):
-        steady_state(proto_geometry, "natural", 5000.0, 40.0)
+        steady_state(proto_geometry, "water", 1e4, 40.0, loss_temperature=20.0)
 
 
 @pytest.mark.parametrize("cooling", COOLINGS)

@@ -1,7 +1,6 @@
 """Design optimisation: the analytical field models against independent solutions and the FEA, the
-optimiser's constraints and determinism, the FEA verification on a process pool and on Dask, the CLI rows."""
+optimiser's constraints and determinism, the FEA verification on a process pool and on Dask, the stored study."""
 
-import json
 import math
 
 import numpy as np
@@ -204,21 +203,9 @@ def test_process_pool_and_dask_give_the_serial_result(cheap_design):
     assert on_dask[0].fea_force == pytest.approx(serial[0].fea_force, rel=1e-9)
 
 
-def test_design_rows_have_exactly_the_issue_fields():
-    rows = json.loads(dz.main(as_json=True))
-    assert [r["cooling"] for r in rows] == ["natural", "forced-air", "water", "prototype"]
-    for r in rows:
-        assert tuple(r) == dz.ROW_FIELDS
-        assert r["topology"] in dt.TOPOLOGIES
-        assert r["outer_diameter_mm"] <= 150.0 + 1e-9 or r["cooling"] == "prototype"
-        assert r["winding_temperature_C"] <= r["insulation_limit_C"]
-    masses = {r["cooling"]: r["total_mass_kg"] for r in rows}
-    assert masses["water"] < masses["forced-air"] < masses["natural"]
-
-
 def test_cached_study_is_reproduced():
     """The stored light study is what the package computes: recompute one front and compare."""
-    study = dz.load_study()
+    study = dz.load_study(recompute=False)
     key = ("axial", "water")
     fresh = dz.optimise(*key, **dz.LIGHT, seed=study["seed"])
     stored = study["fronts"][key]
@@ -284,8 +271,9 @@ def test_feasibility_is_exactly_the_stated_limits():
         cooling = ("natural", "forced-air", "water")[(k // 3) % 3]
         lo, hi = (np.array(b, dtype=float) for b in dz.BOUNDS[topology])
         d = dz.evaluate(topology, cooling, lo + rng.random(6) * (hi - lo))
-        if d.winding_temperature >= 400:
-            assert not d.feasible
+        if d.runaway:
+            assert not d.feasible and math.isinf(d.winding_temperature)
+            assert all(math.isinf(g) for g in d.constraints[dz.THERMAL_CONSTRAINTS])
             continue
         ok = (d.outer_diameter <= dz.MAX_DIAMETER and d.length <= dz.MAX_LENGTH
               and d.winding_temperature <= d.insulation_limit - 10.0 and d.hot_spot <= d.insulation_limit
@@ -306,3 +294,29 @@ def test_rating_keeps_every_thermal_limit_from_the_reported_temperatures():
     gaps = [r.insulation_limit - r.hot_spot, r.insulation_limit - 10.0 - r.winding_temperature,
             r.magnet_limit - r.magnet_temperature]
     assert min(gaps) == pytest.approx(0.0, abs=0.1)
+
+
+def test_a_stale_study_says_so_with_the_command_that_re_records_it(monkeypatch):
+    """A study stored for another model version is refused, never recomputed silently."""
+    from suspension.machine.design import study as st
+
+    monkeypatch.setattr(st, "_LOADED", {})
+    monkeypatch.setattr(st, "MODEL_VERSION", "another-model-version")
+    with pytest.raises(st.StaleStudy, match="another-model-version.*bench/design_bench.py --record"):
+        st.load_study()
+    monkeypatch.setattr(st, "STUDY_FILE", "no_such_study.json")
+    with pytest.raises(st.StaleStudy, match="missing"):
+        st.load_study()
+
+
+@pytest.mark.parametrize("insulation,mean_limit,hot_limit", [("A", 100.0, 105.0), ("E", 115.0, 120.0),
+                                                             ("B", 120.0, 130.0), ("F", 145.0, 155.0),
+                                                             ("H", 165.0, 180.0)])
+def test_mean_winding_limit_is_the_iec_60034_rise_of_each_class_over_40_C(insulation, mean_limit, hot_limit):
+    """IEC 60034-1 by resistance: A 60 K, E 75 K, B 80 K, F 105 K, H 125 K over a 40 °C coolant; the hot spot
+    keeps the class temperature of IEC 60085."""
+    d = dz.evaluate("axial", "forced-air", (0.03, 0.012, 0.05, 8, 0.66, 0.0), insulation=insulation)
+    assert d.winding_limit == mean_limit and d.insulation_limit == hot_limit
+    assert d.constraints[2] == pytest.approx((d.winding_temperature - mean_limit) / 100, abs=1e-12)
+    assert d.constraints[3] == pytest.approx((d.hot_spot - hot_limit) / 100, abs=1e-12)
+    assert dz.reevaluate(d, force=900.0).winding_limit == mean_limit

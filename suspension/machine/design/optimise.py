@@ -1,0 +1,82 @@
+"""The optimiser: pymoo's NSGA-II (blank2020) for the Pareto front of total mass against copper loss.
+
+Deterministic for a seed; the minimum-mass design is the front's lightest feasible member.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..._extras import require
+from ..._validate import choice, positive
+from ..design_topology import TOPOLOGIES
+from ..thermal import COOLINGS
+from .evaluate import evaluate
+from .parameters import AMBIENT, BOUNDS, CONSTRAINT_NAMES, FORCE, RUNAWAY_LOSS_FACTOR, Design, ranked_constraints
+
+
+@dataclass(frozen=True)
+class Front:
+    """A Pareto front (mass vs copper loss) of one topology and cooling, lightest first, and its run time (s)."""
+
+    topology: str
+    cooling: str
+    designs: tuple
+    seconds: float
+    evaluations: int
+
+    @property
+    def lightest(self) -> Design | None:
+        return self.designs[0] if self.designs else None
+
+
+def optimise(topology: str, cooling: str, pop_size: int = 40, generations: int = 40, seed: int = 16,
+             ambient: float = AMBIENT, force: float = FORCE) -> Front:
+    """Pareto front of total mass against copper loss by NSGA-II (pymoo), deterministic for a ``seed``.
+
+    The design vector is real-coded (the pole count is rounded inside :func:`evaluate`); constraints are
+    those of :data:`CONSTRAINT_NAMES` (a runaway design is ranked by
+    :func:`~.parameters.ranked_constraints` and charged :data:`~.parameters.RUNAWAY_LOSS_FACTOR` times its
+    loss at 20 °C). Returns the feasible non-dominated designs, lightest first.
+    """
+    require("pymoo", extra="design")
+    from pymoo.algorithms.moo.nsga2 import NSGA2
+    from pymoo.core.problem import ElementwiseProblem
+    from pymoo.optimize import minimize
+
+    choice("topology", topology, TOPOLOGIES)
+    choice("cooling", cooling, COOLINGS)
+    pop_size = int(positive("pop_size", pop_size))
+    generations = int(positive("generations", generations))
+    if pop_size * generations > 20000:
+        raise ValueError(f"pop_size × generations = {pop_size * generations}; the limit is 20000 evaluations")
+    lo, hi = (np.array(b, dtype=float) for b in BOUNDS[topology])
+    cache: dict = {}
+
+    class Problem(ElementwiseProblem):
+        def __init__(self):
+            super().__init__(n_var=6, n_obj=2, n_ieq_constr=len(CONSTRAINT_NAMES), xl=lo, xu=hi)
+
+        def _evaluate(self, x, out, *args, **kwargs):
+            d = evaluate(topology, cooling, x, force=force, ambient=ambient)
+            cache[tuple(np.round(x, 12))] = d
+            loss = RUNAWAY_LOSS_FACTOR * d.copper_loss_20 if d.runaway else d.copper_loss
+            out["F"] = [d.total_mass, loss]
+            out["G"] = list(ranked_constraints(d))
+
+    t0 = time.perf_counter()
+    res = minimize(Problem(), NSGA2(pop_size=pop_size), ("n_gen", generations), seed=seed, verbose=False)
+    seconds = time.perf_counter() - t0
+    designs = []
+    if res.X is not None:
+        X = np.atleast_2d(res.X)
+        for x in X:
+            d = cache.get(tuple(np.round(x, 12))) or evaluate(topology, cooling, x, force=force, ambient=ambient)
+            if d.feasible:
+                designs.append(d)
+    designs.sort(key=lambda d: (d.total_mass, d.copper_loss))
+    return Front(topology, cooling, tuple(designs), seconds, len(cache))
+

@@ -1,0 +1,175 @@
+"""The stored design study: computed by :func:`design_study`, stored in ``design_study.json``, keyed on
+:data:`MODEL_VERSION`.
+
+:func:`load_study` reads the stored file and never recomputes unless asked (``recompute=True``): a stale or
+missing file raises :class:`StaleStudy` with the command that re-records it. :func:`record_study` computes the
+light study and writes it.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+from ..design_topology import TOPOLOGIES
+from ..thermal import COOLINGS
+from .optimise import Front, optimise
+from .parameters import Design
+from .rating import prototype_rated
+from .verify import demag_margin, verify
+
+LIGHT = {"pop_size": 24, "generations": 20}
+"""The notebook's light optimisation (deterministic, a few seconds per topology and cooling)."""
+FULL = {"pop_size": 60, "generations": 80}
+"""The bench's full optimisation."""
+
+VERIFIED_PER_COOLING = 3
+"""How many front designs per cooling the FEA checks in one round."""
+VERIFY_ROUNDS = 4
+"""Rounds of verification — each moves further along the front (heavier, cooler designs) for the coolings
+whose checked designs all failed (force, limits or demagnetisation)."""
+
+
+def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["generations"], seed: int = 16,
+                 verify_fea: bool = True, workers: int = 2, scheduler: str | None = None) -> dict:
+    """Fronts for every topology and cooling, the lightest FEA-verified design per cooling, and the prototype.
+
+    Returns ``{"fronts": {(topology, cooling): Front}, "best": {cooling: Design}, "prototype": Design,
+    "seconds": {"optimisation": s, "verification": s}}``. Deterministic for given arguments.
+    """
+    t0 = time.perf_counter()
+    keys = [(t, c) for c in COOLINGS for t in TOPOLOGIES]
+    if workers > 1:
+        with ProcessPoolExecutor(max_workers=int(workers)) as pool:
+            futures = {k: pool.submit(optimise, k[0], k[1], pop_size, generations, seed) for k in keys}
+            fronts = {k: f.result() for k, f in futures.items()}
+    else:
+        fronts = {k: optimise(k[0], k[1], pop_size, generations, seed) for k in keys}
+    t_opt = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    pools = {c: sorted((d for (t, cc), f in fronts.items() if cc == c for d in f.designs),
+                       key=lambda d: d.total_mass) for c in COOLINGS}
+    best: dict[str, Design] = {}
+    checked_all: list[Design] = []
+    ok = lambda d: d.feasible and (not verify_fea or (d.fea_force is not None and d.demag_margin is not None  # noqa: E731
+                                                       and d.demag_margin >= 0))
+    for rnd in range(VERIFY_ROUNDS):
+        # round k checks the k-th stride of each unresolved front: the lightest first, then heavier and cooler ones
+        batch = [d for c in COOLINGS if c not in best
+                 for d in pools[c][rnd * VERIFIED_PER_COOLING * (rnd + 1) // 2:][:VERIFIED_PER_COOLING]]
+        if not batch:
+            break
+        checked = verify(batch, scheduler=scheduler, workers=workers) if verify_fea else batch
+        checked_all.extend(checked)
+        for c in COOLINGS:
+            good = [d for d in checked if d.cooling == c and ok(d)]
+            if c not in best and good:
+                best[c] = min(good, key=lambda d: d.total_mass)
+    proto = prototype_rated("natural", fea=verify_fea)
+    if verify_fea:
+        proto = replace(proto, demag_margin=demag_margin(proto))
+    return {"fronts": fronts, "best": best, "prototype": proto, "checked": checked_all,
+            "seconds": {"optimisation": t_opt, "verification": time.perf_counter() - t1}}
+
+
+STUDY_FILE = "design_study.json"
+"""The light study as computed by :func:`design_study` (written by :data:`RECORD_COMMAND`), beside this module."""
+MODEL_VERSION = "771b579fc6610ba3"
+"""Version of the models the stored study rests on (design, field models, thermal network, materials, FEA,
+sizing, magnets, the magnet catalogue). A developer changes it on purpose when a change alters what the study
+computes, then re-records the study with :data:`RECORD_COMMAND`."""
+
+
+def fingerprint() -> str:
+    """The model version the stored study must carry to be current (:data:`MODEL_VERSION`)."""
+    return MODEL_VERSION
+
+
+def _design_from(d: dict) -> Design:
+    d = dict(d)
+    d["x"] = tuple(d["x"])
+    d["constraints"] = tuple(d["constraints"])
+    return Design(**d)
+
+
+def study_to_json(study: dict, seed: int, args: dict) -> str:
+    """A study as JSON (fronts keyed ``"topology|cooling"``)."""
+    return json.dumps({
+        "fingerprint": fingerprint(), "seed": seed, "args": args,
+        "fronts": {f"{t}|{c}": {"designs": [d.as_dict() for d in f.designs], "seconds": f.seconds,
+                                "evaluations": f.evaluations} for (t, c), f in study["fronts"].items()},
+        "best": {c: d.as_dict() for c, d in study["best"].items()},
+        "checked": [d.as_dict() for d in study.get("checked", [])],
+        "prototype": study["prototype"].as_dict(), "seconds": study["seconds"]}, indent=0)
+
+
+def study_from_json(text: str) -> dict:
+    """A study from :func:`study_to_json`'s text (designs as :class:`Design`, fronts keyed ``(topology, cooling)``)."""
+    raw = json.loads(text)
+    fronts = {}
+    for key, f in raw["fronts"].items():
+        t, c = key.split("|")
+        fronts[(t, c)] = Front(t, c, tuple(_design_from(d) for d in f["designs"]), f["seconds"], f["evaluations"])
+    return {"fronts": fronts, "best": {c: _design_from(d) for c, d in raw["best"].items()},
+            "checked": [_design_from(d) for d in raw.get("checked", [])],
+            "prototype": _design_from(raw["prototype"]), "seconds": raw["seconds"], "seed": raw["seed"],
+            "args": raw["args"], "fingerprint": raw["fingerprint"]}
+
+
+_LOADED: dict = {}
+
+STUDY_SEED = 16
+"""The seed of the stored light study."""
+RECORD_COMMAND = "python bench/design_bench.py --record"
+"""The command that re-records the stored study (after :data:`MODEL_VERSION` is bumped on purpose)."""
+
+
+class StaleStudy(ValueError):
+    """The stored design study is missing, or was computed for other models or parameters than the package's."""
+
+
+def _stale_reason(study: dict) -> str | None:
+    """Why a stored study does not match the package (``None`` when it does)."""
+    expected = {"fingerprint": fingerprint(), "seed": STUDY_SEED, "args": dict(LIGHT)}
+    wrong = [f"{k} {study.get(k)!r} (the package expects {v!r})" for k, v in expected.items() if study.get(k) != v]
+    return "; ".join(wrong) or None
+
+
+def load_study(recompute: bool = False) -> dict:
+    """The light design study stored in :data:`STUDY_FILE`.
+
+    The stored file is the output of :func:`design_study` with :data:`LIGHT` and seed :data:`STUDY_SEED`, never
+    typed by hand; it is current when it carries this package's :data:`MODEL_VERSION` and those parameters. A
+    stale or missing file raises :class:`StaleStudy` (a ``ValueError``) naming :data:`RECORD_COMMAND`; only with
+    ``recompute`` is the study computed afresh in memory (minutes on 2 cores, the file is left as it is).
+    """
+    if "study" in _LOADED:
+        return _LOADED["study"]
+    path = Path(__file__).with_name(STUDY_FILE)
+    if path.exists():
+        study = study_from_json(path.read_text(encoding="utf-8"))
+        reason = _stale_reason(study)
+        if reason is None:
+            _LOADED["study"] = study
+            return study
+        reason = f"stale: it carries {reason}"
+    else:
+        reason = "missing"
+    if not recompute:
+        raise StaleStudy(f"{path} is {reason}: re-record it with `{RECORD_COMMAND}`")
+    study = design_study(LIGHT["pop_size"], LIGHT["generations"], seed=STUDY_SEED)
+    study.update(seed=STUDY_SEED, args=dict(LIGHT), fingerprint=fingerprint())
+    _LOADED["study"] = study
+    return study
+
+
+def record_study(path=None, workers: int = 2) -> dict:
+    """Compute the light study and write it to :data:`STUDY_FILE` (what ``bench/design_bench.py --record`` does)."""
+    study = design_study(LIGHT["pop_size"], LIGHT["generations"], seed=STUDY_SEED, workers=workers)
+    target = Path(__file__).with_name(STUDY_FILE) if path is None else Path(path)
+    target.write_text(study_to_json(study, STUDY_SEED, dict(LIGHT)) + "\n", encoding="utf-8")
+    _LOADED.pop("study", None)
+    return study

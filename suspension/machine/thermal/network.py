@@ -1,0 +1,407 @@
+"""The actuator's thermal network: geometry, cooling, surface coefficients, assembly and losses (SI units, °C).
+
+See :mod:`suspension.machine.thermal` for the model. :func:`solve_network` solves the network once for given
+surface coefficients; :mod:`.steady` iterates them to the steady state and :mod:`.transient` integrates in time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from ..._validate import choice, finite, non_negative, positive
+from .. import thermal_materials as mat
+from ..sizing import COPPER_DENSITY, COPPER_TEMPERATURE_COEFFICIENT, ActuatorDesign
+
+COOLINGS = ("natural", "forced-air", "water")
+PARTS = ("mover", "winding", "armature", "housing", "end cap")
+
+
+# ------------------------------------------------------------------ geometry and cooling
+
+@dataclass(frozen=True)
+class ThermalGeometry:
+    """Geometry and materials of the actuator for the thermal network (m, W/(m K), J/(m³ K)).
+
+    Radii from the axis: ``rod_radius`` (inner radius of the mover's solid, 0 for a solid mover),
+    ``mover_radius`` (``d1/2``), ``mover_radius + clearance`` (winding bore), ``bore_radius`` (``d2/2``,
+    armature bore; the liner of thickness ``liner`` lies just inside it), ``armature_radius`` (``d3/2``),
+    then a housing of ``housing_thickness``. ``active_length`` is the coil stack, ``mover_length`` the
+    magnet stack, ``end_length`` each end cap.
+    """
+
+    mover_radius: float
+    clearance: float
+    bore_radius: float
+    armature_radius: float
+    active_length: float
+    mover_length: float
+    end_length: float = 0.028
+    fill_factor: float = 0.6
+    liner: float = 3e-4
+    housing_thickness: float = 0.0
+    rod_radius: float = 0.0
+    mover_k_radial: float = 30.0
+    mover_k_axial: float = 15.0
+    mover_heat: float = 3.5e6
+    lamination: mat.Material = mat.LAMINATION
+    housing: mat.Material = mat.ALUMINIUM
+    cap: mat.Material = mat.ALUMINIUM
+    resin: mat.Material = mat.RESIN
+    liner_material: mat.Material = mat.LINER
+
+    def __post_init__(self) -> None:
+        for name in ("mover_radius", "clearance", "bore_radius", "armature_radius", "active_length", "mover_length",
+                     "mover_k_radial", "mover_k_axial", "mover_heat", "liner"):
+            positive(name, getattr(self, name))
+        for name in ("end_length", "housing_thickness", "rod_radius"):
+            non_negative(name, getattr(self, name))
+        if not 0 < self.fill_factor < 1:
+            raise ValueError(f"fill_factor must be between 0 and 1, got {self.fill_factor!r}")
+        if not self.rod_radius < self.mover_radius < self.winding_inner < self.winding_outer < self.bore_radius \
+                < self.armature_radius:
+            raise ValueError("radii must increase: rod_radius < mover_radius < mover_radius + clearance < "
+                             "bore_radius - liner < bore_radius < armature_radius")
+        if self.mover_length > self.active_length * (1 + 1e-9):
+            raise ValueError(f"mover_length ({self.mover_length} m) must not exceed active_length ({self.active_length} m)")
+
+    @property
+    def winding_inner(self) -> float:
+        return self.mover_radius + self.clearance
+
+    @property
+    def winding_outer(self) -> float:
+        return self.bore_radius - self.liner
+
+    @property
+    def outer_radius(self) -> float:
+        """Radius of the outer surface (housing or armature), m."""
+        return self.armature_radius + self.housing_thickness
+
+    @property
+    def length(self) -> float:
+        """Overall length of the fixed part, m."""
+        return self.active_length + 2 * self.end_length
+
+    @property
+    def copper_volume(self) -> float:
+        """m³ of copper in the whole winding."""
+        return math.pi * (self.winding_outer ** 2 - self.winding_inner ** 2) * self.active_length * self.fill_factor
+
+    @property
+    def winding_conductivity(self) -> float:
+        return mat.winding_conductivity(self.fill_factor, mat.COPPER.k, self.resin.k)
+
+
+def geometry_from_design(design: ActuatorDesign, liner: float = 3e-4, housing_thickness: float = 0.0,
+                         **kw) -> ThermalGeometry:
+    """The :class:`ThermalGeometry` of a sized axial-magnet design (:func:`~suspension.machine.sizing.size_actuator`).
+
+    The coil stack is ``coils × coil_axial``, the end caps take the rest of ``fixed_length``; the fill
+    factor is recovered from the copper mass. The mover alternates NdFeB (``h_m``) and steel (``h_p``):
+    in parallel radially, in series axially.
+    """
+    if not isinstance(design, ActuatorDesign):
+        raise ValueError("design must be an ActuatorDesign")
+    L = design.coils * design.coil_axial
+    window = design.coil_radial * design.coil_axial
+    kf = design.copper_mass / (COPPER_DENSITY * window * math.pi * design.mean_turn_diameter * design.coils)
+    fm = design.hm / design.pole_pitch
+    k_r = fm * mat.NDFEB.k + (1 - fm) * mat.STEEL.k
+    k_z = 1.0 / (fm / mat.NDFEB.k + (1 - fm) / mat.STEEL.k)
+    heat = fm * mat.NDFEB.volumetric_heat + (1 - fm) * mat.STEEL.volumetric_heat
+    args: dict[str, Any] = dict(
+        mover_radius=design.d1 / 2, clearance=design.air_gap - design.coil_radial, bore_radius=design.d2 / 2,
+        armature_radius=design.d3 / 2, active_length=L, mover_length=min(design.moving_length, L),
+        end_length=max((design.fixed_length - L) / 2, 0.0), fill_factor=kf, liner=liner,
+        housing_thickness=housing_thickness, mover_k_radial=k_r, mover_k_axial=k_z, mover_heat=heat)
+    args.update(kw)
+    return ThermalGeometry(**args)
+
+
+@dataclass(frozen=True)
+class Cooling:
+    """How heat leaves the actuator.
+
+    ``kind``: ``"natural"`` (Churchill–Chu on the outer surface, ``orientation`` of the axis),
+    ``"forced-air"`` (Churchill–Bernstein cross flow at ``air_speed``, m/s, the air speed met in the wheel
+    arch: a design value) or ``"water"`` (a jacket on the active length: turbulent channel flow at
+    ``channel_speed`` m/s in channels of ``hydraulic_diameter`` m covering ``coverage`` of the surface,
+    Gnielinski, coolant at ``coolant_temperature`` °C; the caps then cool naturally). Radiation with
+    ``emissivity`` from every air-side surface (0.9: painted or anodised, incropera2007 Table A.11 — a
+    *design* choice: bare machined aluminium is nearer 0.1, and :func:`suspension.system.thermal_duty.rating_sensitivity`
+    shows what it costs). ``correlation`` is the form of the natural-convection correlation
+    (:data:`~suspension.machine.thermal_materials.NATURAL_CORRELATIONS`: Churchill–Chu's ``"all-range"`` form,
+    or their ``"laminar"`` form below ``Ra = 1e9``; *design*, the all-range form by default).
+
+    Three assumptions of the water jacket are parameters too, each with the baseline of a uniform, ideal jacket as
+    its default (the paper-style idealisation on which the stored design study rests, not a recommendation):
+    ``contact_gap`` (m) is the armature–jacket contact as an equivalent still-air gap (0: perfect contact);
+    ``coolant_flow`` (m³/s) lets the coolant warm along the channel by the heat it carries, the side then
+    exchanging with the mean coolant temperature (``None``: a uniform sink at the inlet temperature; see
+    :attr:`channel_flow` for one channel at ``channel_speed``); ``cooler_mass_per_kw`` (kg/kW) is the pump and
+    radiator mass charged per kW rejected, which :func:`suspension.machine.design.evaluate` adds to the fixed mass
+    (0: not counted).
+    """
+
+    kind: str = "natural"
+    orientation: str = "vertical"
+    air_speed: float = 5.0
+    emissivity: float = 0.9
+    channel_speed: float = 1.0
+    hydraulic_diameter: float = 4.6e-3
+    coverage: float = 0.8
+    coolant_temperature: float | None = None
+    jacket_thickness: float = 0.005
+    correlation: str = "all-range"
+    contact_gap: float = 0.0
+    coolant_flow: float | None = None
+    cooler_mass_per_kw: float = 0.0
+
+    @property
+    def channel_flow(self) -> float:
+        """Volume flow of one round channel of ``hydraulic_diameter`` at ``channel_speed``, m³/s."""
+        return self.channel_speed * math.pi * self.hydraulic_diameter ** 2 / 4
+
+    def __post_init__(self) -> None:
+        choice("kind", self.kind, COOLINGS)
+        choice("orientation", self.orientation, ("vertical", "horizontal"))
+        choice("correlation", self.correlation, mat.NATURAL_CORRELATIONS)
+        positive("air_speed", self.air_speed)
+        positive("channel_speed", self.channel_speed)
+        positive("hydraulic_diameter", self.hydraulic_diameter)
+        positive("jacket_thickness", self.jacket_thickness)
+        if not 0 <= self.emissivity <= 1:
+            raise ValueError(f"emissivity must be within 0…1, got {self.emissivity!r}")
+        if not 0 < self.coverage <= 1:
+            raise ValueError(f"coverage must be within (0, 1], got {self.coverage!r}")
+        if self.coolant_temperature is not None:
+            finite("coolant_temperature", self.coolant_temperature)
+        non_negative("contact_gap", self.contact_gap)
+        non_negative("cooler_mass_per_kw", self.cooler_mass_per_kw)
+        if self.coolant_flow is not None:
+            positive("coolant_flow", self.coolant_flow)
+
+
+COOLING_PRESETS = {k: Cooling(k) for k in COOLINGS}
+COOLANT_RISE = 10.0
+"""Coolant above ambient when no coolant temperature is given, K (design — a low-temperature loop)."""
+
+
+def with_cooling(geometry: ThermalGeometry, cooling: Cooling) -> ThermalGeometry:
+    """The geometry with the housing that the cooling needs (a jacket of ``cooling.jacket_thickness`` for water)."""
+    if cooling.kind == "water" and geometry.housing_thickness < cooling.jacket_thickness:
+        return replace(geometry, housing_thickness=cooling.jacket_thickness)
+    return geometry
+
+
+def surface_coefficients(geometry: ThermalGeometry, cooling: Cooling, surface: float, cap_surface: float,
+                         ambient: float, side_heat: float = 0.0) -> dict[str, float]:
+    """Heat-transfer coefficients (W/(m² K)) of the outer surface and the caps at their temperatures (°C).
+
+    Returns ``side`` (convection of the active outer surface, to ambient or to the coolant),
+    ``side_radiation``, ``cap`` (cap convection) and ``cap_radiation``, plus ``sink`` (the temperature
+    the side exchanges with, °C). With a water jacket whose ``coolant_flow`` is given, ``side_heat`` (W, the heat
+    the coolant carries away) warms it by ``ΔT = Q/(ρ c_p V̇)`` and the sink is its mean, inlet + ``ΔT/2``.
+    """
+    D, Lf = 2 * geometry.outer_radius, geometry.length
+    h_nat = lambda T: mat.natural_convection(T, ambient, D, Lf, cooling.orientation, cooling.correlation)  # noqa: E731
+    if cooling.kind == "forced-air":
+        side = mat.cross_flow(cooling.air_speed, 0.5 * (surface + ambient), D)
+        cap = side
+    else:
+        cap = h_nat(cap_surface)
+        side = h_nat(surface)
+    out = {"side": side, "side_radiation": mat.radiation(surface, ambient, cooling.emissivity), "cap": cap,
+           "cap_radiation": mat.radiation(cap_surface, ambient, cooling.emissivity), "sink": ambient}
+    if cooling.kind == "water":
+        tc = ambient + COOLANT_RISE if cooling.coolant_temperature is None else cooling.coolant_temperature
+        sink = tc
+        if cooling.coolant_flow is not None:
+            sink = tc + 0.5 * max(side_heat, 0.0) / (mat.WATER_DENSITY * mat.WATER_HEAT * cooling.coolant_flow)
+        out.update(side=cooling.coverage * mat.gnielinski(cooling.channel_speed, cooling.hydraulic_diameter, tc),
+                   side_radiation=0.0, sink=sink)
+    return out
+
+
+# ------------------------------------------------------------------ network assembly
+
+def shell_resistances(r_in: float, r_out: float, k: float, length: float) -> tuple[float, float, float]:
+    """Radial T-equivalent of a cylindrical shell with uniform generation, K/W (Mellor et al. 1991).
+
+    Returns ``(R_outer, R_inner, R_mean)``: from the junction to the outer face, to the inner face, and
+    (negative) from the junction to the mean-temperature node. ``r_in = 0`` is a solid cylinder (its inner
+    resistance is then infinite and returned as ``math.inf``).
+    """
+    ro, k, L = positive("r_out", r_out), positive("k", k), positive("length", length)
+    ri = non_negative("r_in", r_in)
+    if ri >= ro:
+        raise ValueError(f"r_in ({ri}) must be below r_out ({ro})")
+    c = 1.0 / (4 * math.pi * k * L)
+    if ri == 0:
+        return c, math.inf, -c / 2
+    lg = math.log(ro / ri)
+    d = ro ** 2 - ri ** 2
+    r_outer = c * (1 - 2 * ri ** 2 * lg / d)
+    r_inner = c * (2 * ro ** 2 * lg / d - 1)
+    r_mean = -(ro ** 2 + ri ** 2 - 4 * ro ** 2 * ri ** 2 * lg / d) / (8 * math.pi * k * L * d)
+    return r_outer, r_inner, r_mean
+
+
+@dataclass
+class _Net:
+    names: list = field(default_factory=list)
+    cap: list = field(default_factory=list)
+    edges: list = field(default_factory=list)      # (i, j, G) ; j = -1 ambient, -2 side sink
+    loss: dict = field(default_factory=dict)
+
+    def node(self, name: str, capacity: float = 0.0) -> int:
+        self.names.append(name)
+        self.cap.append(capacity)
+        return len(self.names) - 1
+
+    def link(self, i: int, j: int, resistance: float) -> None:
+        if math.isfinite(resistance) and resistance != 0:
+            self.edges.append((i, j, 1.0 / resistance))
+
+
+def _element(net: _Net, name: str, r_in: float, r_out: float, k_r: float, k_z: float, half: float,
+             heat: float) -> dict[str, Any]:
+    """Add one cylindrical part (half length ``half``) with its mean, inner, outer and cap-side face nodes."""
+    vol = math.pi * (r_out ** 2 - r_in ** 2) * half
+    m = net.node(name, heat * vol)
+    j = net.node(name + ":radial")
+    ro, ri, r3 = shell_resistances(r_in, r_out, k_r, half)
+    net.link(m, j, r3)
+    outer = net.node(name + ":outer")
+    net.link(j, outer, ro)
+    nodes: dict[str, Any] = {"mean": m, "outer": outer}
+    if r_in > 0:
+        inner = net.node(name + ":inner")
+        net.link(j, inner, ri)
+        nodes["inner"] = inner
+    area = math.pi * (r_out ** 2 - r_in ** 2)
+    x = net.node(name + ":axial")
+    net.link(m, x, -half / (6 * k_z * area))
+    face = net.node(name + ":end")
+    net.link(x, face, half / (2 * k_z * area))
+    nodes["end"] = face
+    nodes["end_area"] = area
+    return nodes
+
+
+def _build(g: ThermalGeometry, coeff: dict[str, float], contact_gap: float = 0.0) -> tuple[_Net, dict]:
+    net = _Net()
+    hl, hm = g.active_length / 2, g.mover_length / 2
+    kw = g.winding_conductivity
+    mover = _element(net, "mover", g.rod_radius, g.mover_radius, g.mover_k_radial, g.mover_k_axial, hm, g.mover_heat)
+    wind = _element(net, "winding", g.winding_inner, g.winding_outer, kw, kw, hl, mat.winding_volumetric_heat(g.fill_factor))
+    arm = _element(net, "armature", g.bore_radius, g.armature_radius, g.lamination.k, g.lamination.k, hl,
+                   g.lamination.volumetric_heat)
+    parts = {"mover": mover, "winding": wind, "armature": arm}
+    k_air = mat.air(40.0).k
+    # clearance: still air over the mover's length
+    net.link(mover["outer"], wind["inner"], math.log(g.winding_inner / g.mover_radius) / (2 * math.pi * k_air * hm))
+    # liner
+    net.link(wind["outer"], arm["inner"], math.log(g.bore_radius / g.winding_outer) / (2 * math.pi * g.liner_material.k * hl))
+    outer = arm["outer"]
+    if g.housing_thickness > 0:
+        hous = _element(net, "housing", g.armature_radius, g.outer_radius, g.housing.k, g.housing.k, hl,
+                        g.housing.volumetric_heat)
+        # the armature-jacket contact: an equivalent still-air gap, or (gap 0) shrink-fitted, a negligible resistance
+        contact = 2 * math.pi * g.armature_radius * hl * k_air / contact_gap if contact_gap > 0 else 1e6
+        net.edges.append((arm["outer"], hous["inner"], contact))
+        parts["housing"] = hous
+        outer = hous["outer"]
+    ro = g.outer_radius
+    # outer side surface (half length)
+    side_area = 2 * math.pi * ro * hl
+    h_side = coeff["side"] + coeff["side_radiation"]
+    net.edges.append((outer, -2, h_side * side_area))
+    # end cap: a disc of the outer radius, lumped; its faces half a cap away from its centre
+    if g.end_length > 0:
+        vol = math.pi * ro ** 2 * g.end_length
+        cap = net.node("end cap", g.cap.volumetric_heat * vol)
+        for name, p in parts.items():
+            if name == "mover":
+                continue
+            net.link(p["end"], cap, g.end_length / (2 * g.cap.k * p["end_area"]))
+        # the mover end faces the cap through still air over the stroke gap
+        gap_len = max(hl - hm, 1e-3)
+        net.link(mover["end"], cap, gap_len / (k_air * mover["end_area"]))
+        cap_area = 2 * math.pi * ro * g.end_length + math.pi * ro ** 2
+        net.edges.append((cap, -1, (coeff["cap"] + coeff["cap_radiation"]) * cap_area))
+        parts["end cap"] = {"mean": cap}
+    else:
+        cap_area = math.pi * ro ** 2
+        for name, p in parts.items():
+            if name != "mover":
+                net.edges.append((p["end"], -1, (coeff["cap"] + coeff["cap_radiation"]) * p["end_area"]))
+    info = {"parts": parts, "outer": outer, "side_area": side_area, "cap_area": cap_area}
+    return net, info
+
+
+def _matrices(net: _Net, ambient: float, sink: float):
+    n = len(net.names)
+    Gm = np.zeros((n, n))
+    b = np.zeros(n)
+    for i, j, gij in net.edges:
+        if j < 0:
+            Gm[i, i] += gij
+            b[i] += gij * (ambient if j == -1 else sink)
+        else:
+            Gm[i, i] += gij
+            Gm[j, j] += gij
+            Gm[i, j] -= gij
+            Gm[j, i] -= gij
+    return Gm, b
+
+
+# ------------------------------------------------------------------ losses
+
+def copper_loss_at(loss_ref: float, temperature: float, reference: float = 20.0) -> float:
+    """Copper loss at a winding temperature from its value at ``reference``: ``P ρ(T)/ρ(T_ref)``, W (°C)."""
+    a = COPPER_TEMPERATURE_COEFFICIENT
+    return non_negative("loss_ref", loss_ref) * (1 + a * (finite("temperature", temperature) - 20)) / (
+        1 + a * (finite("reference", reference) - 20))
+
+
+IRON_LOSS_REFERENCE = 2.5
+"""W/kg at 50 Hz and 1.5 T — a bound for 0.5 mm non-oriented steel grades (EN 10106 M250-50A to M270-50A)."""
+
+
+def iron_loss_bound(armature_mass: float, speed_rms: float, pole_pitch: float, flux_density: float = 1.5) -> float:
+    """Upper bound of the armature iron loss, W.
+
+    The armature flux alternates at ``f = v/(2τ)``. Below 50 Hz hysteresis dominates and eddy loss falls
+    as ``f²``, so scaling the 50 Hz catalogue loss linearly, ``p ≤ p_50 (f/50)(B/1.5)²``, bounds it from above.
+    ``speed_rms`` (m/s) bounds the mean ``|v|``.
+    """
+    m = non_negative("armature_mass", armature_mass)
+    f = non_negative("speed_rms", speed_rms) / (2 * positive("pole_pitch", pole_pitch))
+    return m * IRON_LOSS_REFERENCE * (f / 50.0) * (positive("flux_density", flux_density) / 1.5) ** 2
+
+
+
+def solve_network(g: ThermalGeometry, cooling: Cooling, loss_ref: float, reference: float, ambient: float,
+                  iron_loss: float, coeff: dict[str, float]):
+    """The network of ``g`` with surface coefficients ``coeff`` solved once (the coefficients frozen).
+
+    The copper loss ``loss_ref`` (W at ``reference`` °C) follows ``ρ_Cu(T)`` exactly (it enters the matrix);
+    ``iron_loss`` (W) heats the armature. Returns ``(net, info, T, G)``: the network, its node map, the node
+    temperatures (°C) and the conductance matrix (W/K) with the copper term included.
+    """
+    net, info = _build(g, coeff, cooling.contact_gap if cooling.kind == "water" else 0.0)
+    Gm, b = _matrices(net, ambient, coeff["sink"])
+    w = info["parts"]["winding"]["mean"]
+    a = COPPER_TEMPERATURE_COEFFICIENT
+    p_half = 0.5 * loss_ref / (1 + a * (reference - 20))    # P = p (1 + a (T - 20)) for the half model
+    Gm[w, w] -= p_half * a
+    b[w] += p_half * (1 - 20 * a)
+    b[info["parts"]["armature"]["mean"]] += 0.5 * iron_loss
+    T = np.linalg.solve(Gm, b)
+    return net, info, T, Gm
+
