@@ -320,3 +320,16 @@ def test_mean_winding_limit_is_the_iec_60034_rise_of_each_class_over_40_C(insula
     assert d.constraints[2] == pytest.approx((d.winding_temperature - mean_limit) / 100, abs=1e-12)
     assert d.constraints[3] == pytest.approx((d.hot_spot - hot_limit) / 100, abs=1e-12)
     assert dz.reevaluate(d, force=900.0).winding_limit == mean_limit
+
+
+def test_optimiser_takes_a_cooling_with_stated_parameters():
+    """A :class:`Cooling` reaches every evaluation: the ideal jacket reproduces the named cooling's front, a jacket
+    with a contact gap gives hotter designs of the same vector."""
+    from suspension.machine.thermal import Cooling
+
+    named = dz.optimise("axial", "water", pop_size=8, generations=3, seed=5)
+    ideal = dz.optimise("axial", Cooling("water"), pop_size=8, generations=3, seed=5)
+    assert ideal.cooling == "water" and [d.x for d in ideal.designs] == [d.x for d in named.designs]
+    x = named.designs[0].x
+    gap = dz.evaluate("axial", Cooling("water", contact_gap=2e-5), x)
+    assert gap.winding_temperature > named.designs[0].winding_temperature + 1.0

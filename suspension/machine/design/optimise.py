@@ -13,7 +13,7 @@ import numpy as np
 from ..._extras import require
 from ..._validate import choice, positive
 from ..design_topology import TOPOLOGIES
-from ..thermal import COOLINGS
+from ..thermal import COOLINGS, Cooling
 from .evaluate import evaluate
 from .parameters import AMBIENT, BOUNDS, CONSTRAINT_NAMES, FORCE, RUNAWAY_LOSS_FACTOR, Design, ranked_constraints
 
@@ -33,14 +33,16 @@ class Front:
         return self.designs[0] if self.designs else None
 
 
-def optimise(topology: str, cooling: str, pop_size: int = 40, generations: int = 40, seed: int = 16,
+def optimise(topology: str, cooling: str | Cooling, pop_size: int = 40, generations: int = 40, seed: int = 16,
              ambient: float = AMBIENT, force: float = FORCE) -> Front:
     """Pareto front of total mass against copper loss by NSGA-II (pymoo), deterministic for a ``seed``.
 
     The design vector is real-coded (the pole count is rounded inside :func:`evaluate`); constraints are
     those of :data:`CONSTRAINT_NAMES` (a runaway design is ranked by
     :func:`~.parameters.ranked_constraints` and charged :data:`~.parameters.RUNAWAY_LOSS_FACTOR` times its
-    loss at 20 °C). Returns the feasible non-dominated designs, lightest first.
+    loss at 20 °C). ``cooling`` is a name of :data:`~suspension.machine.thermal.COOLINGS` or a
+    :class:`~suspension.machine.thermal.Cooling` with other parameters. Returns the feasible non-dominated
+    designs, lightest first.
     """
     require("pymoo", extra="design")
     from pymoo.algorithms.moo.nsga2 import NSGA2
@@ -48,7 +50,7 @@ def optimise(topology: str, cooling: str, pop_size: int = 40, generations: int =
     from pymoo.optimize import minimize
 
     choice("topology", topology, TOPOLOGIES)
-    choice("cooling", cooling, COOLINGS)
+    kind = choice("cooling", cooling if isinstance(cooling, str) else cooling.kind, COOLINGS)
     pop_size = int(positive("pop_size", pop_size))
     generations = int(positive("generations", generations))
     if pop_size * generations > 20000:
@@ -78,5 +80,5 @@ def optimise(topology: str, cooling: str, pop_size: int = 40, generations: int =
             if d.feasible:
                 designs.append(d)
     designs.sort(key=lambda d: (d.total_mass, d.copper_loss))
-    return Front(topology, cooling, tuple(designs), seconds, len(cache))
+    return Front(topology, kind, tuple(designs), seconds, len(cache))
 
