@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, fields
+from typing import Any
 
 import numpy as np
 from scipy.special import i0e, i1e, k0e, k1e
@@ -131,8 +132,8 @@ _SCALARS = {"topology", "cooling", "force", "insulation_limit", "magnet_limit", 
 def _concat(parts: list[DesignBatch]) -> DesignBatch:
     if len(parts) == 1:
         return parts[0]
-    kw = {f.name: (getattr(parts[0], f.name) if f.name in _SCALARS
-                   else np.concatenate([getattr(p, f.name) for p in parts])) for f in fields(DesignBatch)}
+    kw: dict[str, Any] = {f.name: (getattr(parts[0], f.name) if f.name in _SCALARS
+                           else np.concatenate([getattr(p, f.name) for p in parts])) for f in fields(DesignBatch)}
     return DesignBatch(**kw)
 
 

@@ -36,7 +36,7 @@ import numpy as np
 from .._validate import choice, finite, non_negative
 from . import thermal_materials as mat
 from .sizing import COPPER_TEMPERATURE_COEFFICIENT
-from .thermal import COOLANT_RISE, COOLING_PRESETS, COOLINGS, Cooling
+from .thermal import COOLANT_RISE, COOLING_PRESETS, COOLINGS, Cooling, ThermalGeometry, with_cooling
 
 LIMIT = 400.0
 """Highest winding temperature of a steady state, °C (the per-design network's range, below the air table's 427 °C)."""
@@ -69,6 +69,32 @@ class BatchGeometry:
     mover_k_radial: np.ndarray
     mover_k_axial: np.ndarray
 
+    @classmethod
+    def of(cls, geometries, cooling: Cooling | str | None = None) -> BatchGeometry:
+        """The batch of a sequence of :class:`~suspension.machine.thermal.ThermalGeometry` with the default
+        materials and common ``housing_thickness``, ``end_length`` and ``fill_factor`` (a water ``cooling``
+        adds its jacket, as :func:`~suspension.machine.thermal.with_cooling`)."""
+        gs = list(geometries)
+        if not gs or not all(isinstance(g, ThermalGeometry) for g in gs):
+            raise ValueError("geometries must be a non-empty sequence of ThermalGeometry")
+        if cooling is not None:
+            cool = COOLING_PRESETS[choice("cooling", cooling, COOLINGS)] if isinstance(cooling, str) else cooling
+            gs = [with_cooling(g, cool) for g in gs]
+        ref = ThermalGeometry(1.0, 1.0, 3.0, 4.0, 1.0, 1.0)
+        for name in ("lamination", "housing", "cap", "resin", "liner_material"):
+            if any(getattr(g, name) != getattr(ref, name) for g in gs):
+                raise ValueError(f"geometries must use the default {name} material")
+        for name in ("housing_thickness", "end_length", "fill_factor"):
+            if len({getattr(g, name) for g in gs}) != 1:
+                raise ValueError(f"geometries must share one {name}")
+        col = lambda name: np.array([getattr(g, name) for g in gs], dtype=float)  # noqa: E731
+        return cls(mover_radius=col("mover_radius"), winding_inner=col("winding_inner"),
+                   winding_outer=col("winding_outer"), bore_radius=col("bore_radius"),
+                   armature_radius=col("armature_radius"), housing_thickness=gs[0].housing_thickness,
+                   active_length=col("active_length"), mover_length=col("mover_length"), end_length=gs[0].end_length,
+                   fill_factor=gs[0].fill_factor, rod_radius=col("rod_radius"), mover_k_radial=col("mover_k_radial"),
+                   mover_k_axial=col("mover_k_axial"))
+
     @property
     def outer_radius(self) -> np.ndarray:
         return self.armature_radius + self.housing_thickness
@@ -82,7 +108,8 @@ class BatchGeometry:
 class BatchState:
     """Steady states of ``N`` designs (°C, W; arrays of shape ``(N,)``).
 
-    ``winding``, ``hot_spot``, ``magnet`` (the mover's mean) and ``surface`` are ``inf`` for a ``runaway``
+    ``winding``, ``hot_spot``, ``magnet`` (the mover's mean), ``surface`` (outer side) and ``cap`` (end cap) are
+    ``inf`` for a ``runaway``
     design, whose ``copper_loss`` is ``inf`` too. ``out_of_range`` marks designs one of whose iterates had no
     physical solution (the per-design path stops there); ``converged`` those whose fixed point met ``tol``
     within ``max_iter`` iterations; ``iterations`` counts them.
@@ -92,6 +119,7 @@ class BatchState:
     hot_spot: np.ndarray
     magnet: np.ndarray
     surface: np.ndarray
+    cap: np.ndarray
     copper_loss: np.ndarray
     runaway: np.ndarray
     out_of_range: np.ndarray
@@ -392,32 +420,32 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
     for it in range(1, int(max_iter) + 1):
         if idx.size == 0:
             break
-        v = loc
+        cur = loc
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            m00, m11 = v["S00"] + v["gs"], v["S11"] + v["gc"]
-            R0, R1 = v["r0"] + v["gs"] * v["sink"], v["r1"] + v["gc"] * Ta
-            det = m00 * m11 - v["S01"] * v["S10"]
-            t0 = (R0 * m11 - v["S01"] * R1) / det
-            t1 = (m00 * R1 - v["S10"] * R0) / det
-            tw = v["cw"] - v["D0"] * t0 - v["D1"] * t1
+            m00, m11 = cur["S00"] + cur["gs"], cur["S11"] + cur["gc"]
+            R0, R1 = cur["r0"] + cur["gs"] * cur["sink"], cur["r1"] + cur["gc"] * Ta
+            det = m00 * m11 - cur["S01"] * cur["S10"]
+            t0 = (R0 * m11 - cur["S01"] * R1) / det
+            t1 = (m00 * R1 - cur["S10"] * R0) / det
+            tw = cur["cw"] - cur["D0"] * t0 - cur["D1"] * t1
         ok = np.isfinite(t0) & np.isfinite(t1) & np.isfinite(tw) & (tw <= limit) & (tw >= Ta - 1e-6)
         out_of_range[idx[~ok]] = True
-        v["crossings"] += v["was_ok"] & ~ok            # a valid iterate followed by one without a solution
-        v["was_ok"] = ok
+        cur["crossings"] += cur["was_ok"] & ~ok            # a valid iterate followed by one without a solution
+        cur["was_ok"] = ok
         ts_new, tc_new = np.where(ok, t0, limit), np.where(ok, t1, limit)
-        done = (np.abs(ts_new - v["ts"]) < tol) & (np.abs(tc_new - v["tc"]) < tol)
-        v["ts"] = 0.5 * (v["ts"] + ts_new)
-        v["tc"] = 0.5 * (v["tc"] + tc_new)
+        done = (np.abs(ts_new - cur["ts"]) < tol) & (np.abs(tc_new - cur["tc"]) < tol)
+        cur["ts"] = 0.5 * (cur["ts"] + ts_new)
+        cur["tc"] = 0.5 * (cur["tc"] + tc_new)
         iterations[idx] = it
         converged[idx[done]] = True
         # a fixed point that keeps crossing into the region without a solution below the limit has none there
-        stop = done | (v["crossings"] >= 2)
+        stop = done | (cur["crossings"] >= 2)
         if stop.any():
-            ts[idx[stop]], tc[idx[stop]] = v["ts"][stop], v["tc"][stop]
-            gs[idx[stop]], gc[idx[stop]] = v["gs"][stop], v["gc"][stop]
+            ts[idx[stop]], tc[idx[stop]] = cur["ts"][stop], cur["tc"][stop]
+            gs[idx[stop]], gc[idx[stop]] = cur["gs"][stop], cur["gc"][stop]
             go = ~stop
             idx = idx[go]
-            loc = {k: x[go] for k, x in v.items()}
+            loc = {k: x[go] for k, x in cur.items()}
         if idx.size:
             loc["gs"], loc["gc"], _ = _conductances(loc, cooling, loc["ts"], loc["tc"], Ta)
     if idx.size:                                       # max_iter reached: the last coefficients
@@ -436,7 +464,7 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
     p_now = P * (1 + a * (tw - 20)) / (1 + a * (Tref - 20))
     hot = _hot_spot(geometry, t_read, p_now, sink_n)
     keep = lambda v: np.where(runaway, np.inf, v)  # noqa: E731
-    return BatchState(winding=keep(tw), hot_spot=keep(hot), magnet=keep(tm), surface=keep(t0),
+    return BatchState(winding=keep(tw), hot_spot=keep(hot), magnet=keep(tm), surface=keep(t0), cap=keep(t1),
                       copper_loss=keep(p_now), runaway=runaway, out_of_range=out_of_range, converged=converged,
                       iterations=iterations)
 
