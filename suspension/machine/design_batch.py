@@ -30,6 +30,7 @@ from .design import (
     ARMATURE_FLUX_DENSITY,
     BOUNDS,
     CLEARANCE,
+    CONSTRAINT_NAMES,
     END_LENGTH,
     FILL_FACTOR,
     FORCE,
@@ -485,3 +486,86 @@ def to_design(batch: DesignBatch, i: int) -> Design:
     return evaluate(batch.topology, batch.cooling_model, batch.x[int(i)], force=batch.force, ambient=batch.ambient,
                     magnet=batch.magnet, insulation=batch.insulation, force_scale=batch.force_scale,
                     speed=batch.speed)
+
+
+@dataclass(frozen=True)
+class Search:
+    """A design found by :func:`search_designs`: its vector ``x``, the batch of one that evaluates it (``design``),
+    the binding constraint (of :data:`~suspension.machine.design.CONSTRAINT_NAMES`) and its value ``margin``
+    (≤ 0), the sampled start ``start`` (kg: ``start_mass``), the final relative step of the local search and the
+    number of evaluations."""
+
+    x: np.ndarray
+    design: DesignBatch
+    binding: str
+    margin: float
+    start: np.ndarray
+    start_mass: float
+    step: float
+    evaluations: int
+
+    @property
+    def total_mass(self) -> float:
+        return float(self.design.total_mass[0])
+
+
+def search_designs(topology: str, cooling: str | Cooling, n: int = 4096, seed: int = 16, refine: bool = True,
+                   starts: int = 4, min_step: float = 1e-6, **kwargs) -> Search:
+    """The lightest feasible design by sampling the bounds, then refined to its constraint boundary.
+
+    ``n`` design vectors of a Latin hypercube (``scipy.stats.qmc``, ``seed``) over
+    :data:`~suspension.machine.design.BOUNDS` are evaluated at once; the ``starts`` lightest feasible ones each
+    start a pattern search, all in the same batches: each round evaluates, around every start still moving, the
+    compass points ``x ± s σ_j e_j`` (``σ_j`` the bound's span; ``s``, ``s/2``, ``s/4``, ``s/8``), one pole more and
+    less, and 64 random directions at radius ``s``; a start moves to its lightest feasible lighter candidate, else
+    its ``s`` halves, down to ``min_step``. At the end every lighter neighbour at the last step violates a
+    constraint: the design lies on its constraint boundary. The lightest refined start is returned.
+    ``kwargs`` go to :func:`evaluate_many` (force, ambient, magnet, …). Deterministic for a ``seed``.
+    """
+    from scipy.stats import qmc
+
+    choice("topology", topology, TOPOLOGIES)
+    n = int(positive("n", n))
+    if n > 1_000_000:
+        raise ValueError(f"n must be at most 1 000 000, got {n}")
+    starts = int(positive("starts", starts))
+    min_step = positive("min_step", min_step)
+    lo, hi = (np.array(b, dtype=float) for b in BOUNDS[topology])
+    X = np.clip(qmc.scale(qmc.LatinHypercube(d=6, seed=seed).random(n), lo, hi), lo, hi)
+    batch = evaluate_many(topology, cooling, X, **kwargs)
+    if not batch.feasible.any():
+        raise ValueError(f"n: no feasible design among {n} samples of {topology} with this cooling; sample more")
+    order = np.flatnonzero(batch.feasible)[np.argsort(batch.total_mass[batch.feasible])][:starts]
+    xs, mass, evaluations = X[order].copy(), batch.total_mass[order].copy(), n
+    start, start_mass = xs[0].copy(), float(mass[0])
+    span = hi - lo
+    rng = np.random.default_rng(seed)
+    step = np.full(len(order), 0.05)
+    scales = np.array([1.0, 0.5, 0.25, 0.125])
+    poles = np.zeros((2, 6))
+    poles[:, 3] = (1.0, -1.0)
+    while refine and np.any(step >= min_step):
+        moving = np.flatnonzero(step >= min_step)
+        groups = []
+        for k in moving:
+            compass = (np.eye(6)[None, :, :] * (step[k] * scales[:, None, None] * span)).reshape(-1, 6)
+            directions = rng.normal(size=(64, 6))
+            directions *= step[k] * span / np.linalg.norm(directions, axis=1, keepdims=True)
+            groups.append(np.clip(xs[k] + np.vstack([compass, -compass, poles, directions]), lo, hi))
+        b = evaluate_many(topology, cooling, np.vstack(groups), **kwargs)
+        evaluations += len(b)
+        size = len(groups[0])
+        for g, k in enumerate(moving):
+            part = slice(g * size, (g + 1) * size)
+            better = b.feasible[part] & (b.total_mass[part] < mass[k] * (1 - 1e-12))
+            if better.any():
+                j = int(np.flatnonzero(better)[np.argmin(b.total_mass[part][better])])
+                xs[k], mass[k] = groups[g][j], b.total_mass[part][j]
+            else:
+                step[k] /= 2
+    best = int(np.argmin(mass))
+    final = evaluate_many(topology, cooling, xs[best][None, :], **kwargs)
+    g = final.constraints[0]
+    j = int(np.argmax(g))
+    return Search(x=xs[best].copy(), design=final, binding=CONSTRAINT_NAMES[j], margin=float(g[j]), start=start,
+                  start_mass=start_mass, step=2 * float(step[best]), evaluations=evaluations + 1)

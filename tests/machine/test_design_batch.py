@@ -18,7 +18,7 @@ import pytest
 
 from suspension.machine import design as dz
 from suspension.machine import thermal as th
-from suspension.machine.design_batch import DesignBatch, evaluate_many, to_design
+from suspension.machine.design_batch import DesignBatch, evaluate_many, search_designs, to_design
 from suspension.machine.sizing import COPPER_TEMPERATURE_COEFFICIENT, prototype
 from suspension.machine.thermal_batch import BatchGeometry, steady_state_many
 
@@ -239,3 +239,35 @@ def test_bad_thermal_inputs_name_the_parameter():
         steady_state_many("prototype", "natural", [100.0])
     with pytest.raises(ValueError, match="geometries"):
         BatchGeometry.of([])
+
+
+# ------------------------------------------------------------------ search
+
+@pytest.mark.parametrize("cooling", COOLINGS)
+def test_search_refines_to_the_constraint_boundary(cooling):
+    """The refined design is feasible, no heavier than the stored study's best for the cooling (same topology),
+    a constraint binds (at 0 to the search's resolution) and no lighter neighbour at its last step is feasible."""
+    raw = json.loads(Path(dz.__file__).with_name(dz.STUDY_FILE).read_text(encoding="utf-8"))
+    stored = raw["best"][cooling]
+    found = search_designs(stored["topology"], cooling, n=2048, starts=2)
+    assert found.design.feasible[0]
+    assert found.total_mass <= stored["total_mass"]
+    assert found.total_mass <= found.start_mass
+    assert -1e-5 < found.margin <= 0 and found.binding in dz.CONSTRAINT_NAMES
+    lo, hi = (np.array(b, dtype=float) for b in dz.BOUNDS[stored["topology"]])
+    steps = found.step * (hi - lo) * np.eye(6)
+    poles = np.zeros((2, 6))
+    poles[:, 3] = (1.0, -1.0)
+    near = evaluate_many(stored["topology"], cooling, np.clip(found.x + np.vstack([steps, -steps, poles]), lo, hi))
+    lighter = near.total_mass < found.total_mass * (1 - 1e-12)
+    assert lighter.any()
+    assert not np.any(near.feasible & lighter)
+
+
+def test_search_inputs():
+    with pytest.raises(ValueError, match="n"):
+        search_designs("axial", "natural", n=0)
+    with pytest.raises(ValueError, match="topology"):
+        search_designs("linear", "natural")
+    with pytest.raises(ValueError, match="starts"):
+        search_designs("axial", "water", n=16, starts=0)
