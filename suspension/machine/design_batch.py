@@ -273,25 +273,25 @@ def _masses(topology: str, geo: dict, r3, housing: float, coils, rho_m: float):
     ``L = coils τ/2``. Moving: per pole, magnet and steel discs (axial), magnet ring and spacer on a steel rod
     (radial) or magnet rings on an aluminium tube (quasi-Halbach).
     """
-    tau, r1, ri = geo["tau"], geo["r1"], geo["ri"]
+    tau, r1, ri, r2 = geo["tau"], geo["r1"], geo["ri"], geo["r2"]
     L = coils * tau / 2
-    vw = math.pi * (geo["rwo"] ** 2 - geo["rwi"] ** 2) * L
-    winding = vw * (FILL_FACTOR * COPPER_DENSITY + (1 - FILL_FACTOR) * mat.RESIN.rho)
-    liner = math.pi * (geo["r2"] ** 2 - geo["rwo"] ** 2) * L * mat.LINER.rho
-    armature = math.pi * (r3 ** 2 - geo["r2"] ** 2) * L * LAMINATION_DENSITY
     ro = r3 + housing
-    jacket = math.pi * (ro ** 2 - r3 ** 2) * L * mat.ALUMINIUM.rho
-    caps = 2 * math.pi * ro ** 2 * END_LENGTH * mat.ALUMINIUM.rho
-    fixed = winding + liner + armature + jacket + caps
-    n = geo["poles"]
+
+    def shell(outer, inner):
+        """Volume of a tube over the active length, m³."""
+        return math.pi * (outer ** 2 - inner ** 2) * L
+
+    fixed = (shell(geo["rwo"], geo["rwi"]) * (FILL_FACTOR * COPPER_DENSITY + (1 - FILL_FACTOR) * mat.RESIN.rho)
+             + shell(r2, geo["rwo"]) * mat.LINER.rho + shell(r3, r2) * LAMINATION_DENSITY
+             + shell(ro, r3) * mat.ALUMINIUM.rho + 2 * math.pi * ro ** 2 * END_LENGTH * mat.ALUMINIUM.rho)
+    rod, ring = math.pi * ri ** 2, math.pi * (r1 ** 2 - ri ** 2)       # cross-sections, m²
     if topology == "axial":
-        moving = n * math.pi * r1 ** 2 * (geo["hm"] * rho_m + geo["hp"] * STEEL_DENSITY)
+        moving = geo["poles"] * math.pi * r1 ** 2 * (geo["hm"] * rho_m + geo["hp"] * STEEL_DENSITY)
     elif topology == "radial":
-        ring = math.pi * (r1 ** 2 - ri ** 2)
-        moving = n * tau * (ring * (geo["alpha"] * rho_m + (1 - geo["alpha"]) * mat.ALUMINIUM.rho)
-                            + math.pi * ri ** 2 * STEEL_DENSITY)
+        alpha = geo["alpha"]
+        moving = geo["poles"] * tau * (ring * (alpha * rho_m + (1 - alpha) * mat.ALUMINIUM.rho) + rod * STEEL_DENSITY)
     else:
-        moving = n * tau * (math.pi * (r1 ** 2 - ri ** 2) * rho_m + math.pi * ri ** 2 * mat.ALUMINIUM.rho)
+        moving = geo["poles"] * tau * (ring * rho_m + rod * mat.ALUMINIUM.rho)
     return fixed, moving, L
 
 

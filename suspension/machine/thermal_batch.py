@@ -138,12 +138,10 @@ def shell_resistances(r_in, r_out, k, length):
     c = 1.0 / (4 * math.pi * k * length)
     if np.all(np.asarray(r_in) == 0):
         return c, None, -c / 2
-    lg = np.log(r_out / r_in)
-    d = r_out ** 2 - r_in ** 2
-    r_outer = c * (1 - 2 * r_in ** 2 * lg / d)
-    r_inner = c * (2 * r_out ** 2 * lg / d - 1)
-    r_mean = -(r_out ** 2 + r_in ** 2 - 4 * r_out ** 2 * r_in ** 2 * lg / d) / (8 * math.pi * k * length * d)
-    return r_outer, r_inner, r_mean
+    a2, b2 = r_in ** 2, r_out ** 2
+    d = b2 - a2
+    q = np.log(r_out / r_in) / d                         # ln(r_o/r_i)/(r_o² - r_i²)
+    return c * (1 - 2 * a2 * q), c * (2 * b2 * q - 1), -0.5 * c * (b2 + a2 - 4 * b2 * a2 * q) / d
 
 
 class _Net:
