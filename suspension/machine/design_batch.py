@@ -305,6 +305,12 @@ def _mover_conduction(topology: str, geo: dict):
     return full, full
 
 
+def _winding_mean_limit(class_limit: float) -> float:
+    """Largest mean winding temperature by resistance, °C: the class's hot-spot limit less the hot-spot allowance
+    (IEC 60034-1, :data:`~suspension.machine.thermal_materials.HOT_SPOT_ALLOWANCE`), the per-design path's rule."""
+    return class_limit - mat.HOT_SPOT_ALLOWANCE
+
+
 def _cooling(cooling: str | Cooling) -> Cooling:
     if isinstance(cooling, Cooling):
         return cooling
@@ -465,7 +471,7 @@ def _evaluate_chunk(topology, cool, X, force, ambient, m, insulation, limit, for
         g_geo = (0.002 - ri) / 0.002
     else:
         g_geo = np.full(n_designs, -1.0)
-    G = np.stack([od / MAX_DIAMETER - 1, length / MAX_LENGTH - 1, (tw - (limit - mat.HOT_SPOT_ALLOWANCE)) / 100,
+    G = np.stack([od / MAX_DIAMETER - 1, length / MAX_LENGTH - 1, (tw - _winding_mean_limit(limit)) / 100,
                   (ths - limit) / 100, (tm - m.max_temperature) / 100, out["steel_flux_density"] / STEEL_LIMIT - 1,
                   g_geo], axis=1)
     return DesignBatch(topology=topology, cooling=cool.kind, x=X, poles=geo["poles"], coils=coils,

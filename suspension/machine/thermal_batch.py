@@ -299,21 +299,22 @@ def surface_conductances(g: BatchGeometry, cooling: Cooling, surface, cap_surfac
 
 def _conductances(sf: dict, cooling: Cooling, surface, cap_surface, ambient: float):
     D, Lf = sf["D"], sf["L"]
-    eps = cooling.emissivity
+    both = np.stack([surface, cap_surface])           # side and cap evaluated together
+    h_rad = radiation(both, ambient, cooling.emissivity)
+    side_rad, cap_rad = h_rad[0], h_rad[1]
     if cooling.kind == "forced-air":
-        side = cross_flow(cooling.air_speed, 0.5 * (surface + ambient), D)
-        cap = side
+        side = cap = cross_flow(cooling.air_speed, 0.5 * (surface + ambient), D)
+    elif cooling.kind == "natural":
+        side, cap = natural_convection(both, ambient, D, Lf, cooling.orientation)
     else:
         cap = natural_convection(cap_surface, ambient, D, Lf, cooling.orientation)
-        side = natural_convection(surface, ambient, D, Lf, cooling.orientation) if cooling.kind == "natural" else None
-    side_rad = radiation(surface, ambient, eps)
     sink = ambient
     if cooling.kind == "water":
         sink = ambient + COOLANT_RISE if cooling.coolant_temperature is None else cooling.coolant_temperature
         side = np.full(np.shape(surface), cooling.coverage * mat.gnielinski(cooling.channel_speed,
                                                                             cooling.hydraulic_diameter, sink))
         side_rad = 0.0
-    return (side + side_rad) * sf["side"], (cap + radiation(cap_surface, ambient, eps)) * sf["cap"], sink
+    return (side + side_rad) * sf["side"], (cap + cap_rad) * sf["cap"], sink
 
 
 def _solve_interior(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
