@@ -113,7 +113,9 @@ lab: setup
 # page is ready at once. A closed tab frees its kernel (Voilà's shutdown beacon; a kernel with no open
 # page is also culled after 60 s idle), an open page's kernel is never culled, and pooled kernels are
 # never culled (tools/app_template/handbook_kernels.py). This machine only unless APP_IP says
-# otherwise; set APP_TOKEN to require a token (README, "Serving a class").
+# otherwise; set APP_TOKEN to require a token (README, "Serving a class"). iopub_timeout: how long Voilà
+# waits for a cell's outputs after the kernel's reply (nbclient's default, 4 s, is too short on a loaded
+# machine: a view's widget messages then arrive late and the page is served without its view).
 APP_DIR      := _build/app
 APP_TEMPLATE := _build/app_template
 APP_IP    ?= 127.0.0.1
@@ -125,7 +127,7 @@ APP_FLAGS ?= --no-browser --port=$(APP_PORT) --Voila.ip=$(APP_IP) --template=han
              --VoilaConfiguration.preheat_kernel=True --VoilaConfiguration.default_pool_size=$(APP_POOL) \
              --VoilaConfiguration.multi_kernel_manager_class=handbook_kernels.HandbookKernelManager \
              --MappingKernelManager.cull_idle_timeout=60 --MappingKernelManager.cull_interval=15 \
-             --MappingKernelManager.cull_connected=False
+             --MappingKernelManager.cull_connected=False --VoilaExecutor.iopub_timeout=300
 app-notebooks: setup
 	$(PY) tools/make_app.py --out $(APP_DIR) --template-out $(APP_TEMPLATE)
 

@@ -49,6 +49,8 @@ c.Spawner.args = [
     # kernels: an open page's kernel is never culled; a closed tab's after 60 s idle
     "--MappingKernelManager.cull_idle_timeout=60", "--MappingKernelManager.cull_interval=15",
     "--MappingKernelManager.cull_connected=False",
+    # wait for a view's outputs as long as they take (nbclient's 4 s default drops them on a loaded machine)
+    "--VoilaExecutor.iopub_timeout=300",
 ]
 c.Spawner.environment = {
     "JUPYTER_PATH": str(TEMPLATE),

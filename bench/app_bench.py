@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import asyncio
 import os
+import re
 import shutil
 import socket
 import subprocess
@@ -30,7 +31,7 @@ APP_FLAGS = ["--no-browser", "--Voila.ip=127.0.0.1", "--template=handbook",
              "--VoilaConfiguration.preheat_kernel=True",
              "--VoilaConfiguration.multi_kernel_manager_class=handbook_kernels.HandbookKernelManager",
              "--MappingKernelManager.cull_idle_timeout=60", "--MappingKernelManager.cull_interval=15",
-             "--MappingKernelManager.cull_connected=False"]
+             "--MappingKernelManager.cull_connected=False", "--VoilaExecutor.iopub_timeout=300"]
 SLIDER = ".widget-hslider .noUi-handle"
 
 
@@ -83,15 +84,17 @@ def kernels(proc: subprocess.Popen) -> list[tuple[int, int]]:
             if cmd and "ipykernel" in cmd[0]]
 
 
-def wait_for_pools(log_path: Path, chapters: int, timeout_s: float = 600.0) -> float:
-    """Seconds until Voilà has reported every chapter's pool filled (read from its log)."""
+def wait_for_pools(log_path: Path, kernels: int, timeout_s: float = 900.0) -> float:
+    """Seconds until ``kernels`` pre-heated kernels have run their chapter since the start (the app's kernel
+    manager logs "Pre-heated kernel <id> has run <notebook>" for each; Voilà's "pool … is filled" comes
+    when the kernels have only started)."""
     t0 = time.time()
     while time.time() - t0 < timeout_s:
         text = log_path.read_text(errors="replace")
-        if text.count("is filled with") >= chapters:
+        if len(re.findall(r"Pre-heated kernel \S+ has run", text)) >= kernels:
             return time.time() - t0
         time.sleep(1.0)
-    raise TimeoutError(f"the pre-heated pools were not filled within {timeout_s:.0f} s")
+    raise TimeoutError(f"{kernels} pre-heated kernels had not run their chapters within {timeout_s:.0f} s")
 
 
 #: what a reader sees change: every image (an Output's inline PNG or an Image widget's blob URL) and

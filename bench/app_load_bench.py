@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
         with open(log_path, "w+") as log:
             proc, url = app_bench.start_app(app_dir, template, log, pool=args.pool)
             try:
-                filled = app_bench.wait_for_pools(log_path, len(names))
+                filled = app_bench.wait_for_pools(log_path, len(names) * args.pool)
                 idle = app_bench.kernels(proc)
                 print(f"pools of {args.pool} filled in {filled:.0f} s: {len(idle)} kernels, "
                       f"{sum(r for _, r in idle) / MiB:.0f} MiB in all before any student")

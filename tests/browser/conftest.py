@@ -160,9 +160,6 @@ KNOWN_DEFECTS = {
         "chapter 8 has no numbered figure or equation yet",
     "test_site.py::test_numbering_by_chapter[notebooks/09-whole-car.html]":
         "chapter 9 has no numbered figure or equation yet",
-    "test_app.py::test_four_students_at_once_then_tabs_closed":
-        "with four students opening chapters at once (pool of one pre-heated kernel per chapter), one page had no "
-        "usable slider after 120 s",
     "test_print.py::test_pdf_holds_every_image_the_pages_show":
         "the PDF prints 66 of the 68 images the pages show",
 }

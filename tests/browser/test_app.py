@@ -64,7 +64,7 @@ def test_app_notebooks_are_plain_and_explain_every_view(app):
 def test_four_students_at_once_then_tabs_closed(app):
     from playwright.async_api import async_playwright
 
-    app_dir, url, proc, _ = app
+    app_dir, url, proc, log_path = app
     names = ["01-requirements.ipynb", "02-magnetic-design.ipynb", "05-comfort.ipynb", "07-control.ipynb"]
 
     async def run():
@@ -86,6 +86,9 @@ def test_four_students_at_once_then_tabs_closed(app):
         assert r["first_s"] <= COLD_USABLE_S, f"{r['chapter']}: no usable slider after {r['first_s']:.1f} s"
         assert r["latencies_s"] and max(r["latencies_s"]) < 60, f"{r['chapter']}: a slider step changed nothing"
         assert r["external"] == [], f"{r['chapter']} requested {r['external']}"
+    # Voilà served every view with its outputs (it gives up on a cell's late outputs after iopub_timeout,
+    # and the page then has no view at all)
+    assert "Timeout waiting for IOPub output" not in log_path.read_text(errors="replace")
     assert all(rss <= KERNEL_LIMIT for _, rss in during), [rss // 2 ** 20 for _, rss in during]
     assert {pid for pid, _ in during} <= still, "a kernel with an open page was culled"
     pools = len(list(app_dir.glob("*.ipynb")))

@@ -4,13 +4,17 @@ Voilà pre-heats kernels (``--VoilaConfiguration.preheat_kernel=True``): each ch
 kernels that have already run the chapter, so that a student's page is ready at once. Those kernels
 have no connection and look idle, so the ordinary culler (``cull_connected=False``, a short
 ``cull_idle_timeout``) would shut the pool down. This manager culls as Jupyter does, but never a
-kernel that is waiting in a pool.
+kernel that is waiting in a pool, nor one handed to a page that has not connected yet.
 
 With it, a kernel left with no open page (its tab closed) is culled after the idle timeout
 (``make app``: 60 s, checked every 15 s, so within 75 s), and a kernel with an open page (a connected
 websocket) is never culled, however long the student reads. Voilà's own ``beforeunload`` beacon
 (``POST /voila/api/shutdown/<id>``) is refused here with "'_xsrf' argument missing" (the page cannot
 read the cookie), so the culler is what frees closed tabs.
+
+It also logs ``Pre-heated kernel <id> has run <notebook>`` once a pooled kernel has executed its
+notebook (Voilà logs "Kernel pool of … is filled" when the kernels have *started*): the bench and the
+browser tests wait for that line before they open pages "from a warm pool".
 """
 
 from __future__ import annotations
@@ -18,38 +22,57 @@ from __future__ import annotations
 import time
 
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+from tornado.ioloop import PeriodicCallback
 from traitlets import Float
 
 
 class HandbookKernelManager(AsyncMappingKernelManager):
     """:class:`AsyncMappingKernelManager` whose culler skips kernels waiting in Voilà's pre-heated pools,
-    and kernels handed to a page that has not connected yet (for up to :attr:`connect_grace` s)."""
+    and kernels handed to a page that has not connected yet (for up to :attr:`connect_grace` s after
+    they left the pool)."""
 
     connect_grace = Float(600.0, config=True,
-                          help="Seconds a started kernel that no page has connected to yet is kept from culling "
-                               "(a pre-heated kernel is handed out when the page is requested, and the page "
+                          help="Seconds a kernel that no page has connected to yet is kept from culling, counted "
+                               "from its start or from the last time the culler saw it waiting in a pool (a "
+                               "pre-heated kernel is handed out when the page is requested, and the page "
                                "connects only once it has loaded: slow on a loaded machine).")
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        self._started_at: dict[str, float] = {}
+        self._kept_since: dict[str, float] = {}
         self._seen_connected: set[str] = set()
+        self._reported_ready: set[str] = set()
+        self._ready_callback: PeriodicCallback | None = None
 
     async def start_kernel(self, *args, **kwargs):
         kernel_id = await super().start_kernel(*args, **kwargs)
-        self._started_at[kernel_id] = time.monotonic()
+        self._kept_since[kernel_id] = time.monotonic()
+        if self._ready_callback is None and hasattr(self, "_pools"):
+            self._ready_callback = PeriodicCallback(self._report_ready, 1000)
+            self._ready_callback.start()
         return kernel_id
 
-    def pooled_kernel_ids(self) -> set[str]:
-        """Ids of the kernels ready in a pool (Voilà's ``_pools``: notebook → futures of started kernels)."""
-        ids = set()
-        for pool in getattr(self, "_pools", {}).values():
+    def _pooled(self) -> dict[str, tuple[str, object]]:
+        """kernel id -> (notebook, its pre-render task) for the kernels ready in a pool (Voilà's ``_pools``:
+        notebook -> futures of started kernels)."""
+        out = {}
+        for notebook, pool in getattr(self, "_pools", {}).items():
             for task in pool:
                 if task.done() and not task.cancelled() and task.exception() is None:
-                    kid = task.result().get("kernel_id")
-                    if kid:
-                        ids.add(kid)
-        return ids
+                    content = task.result()
+                    if content.get("kernel_id"):
+                        out[content["kernel_id"]] = (notebook, content.get("task"))
+        return out
+
+    def pooled_kernel_ids(self) -> set[str]:
+        """Ids of the kernels ready in a pool."""
+        return set(self._pooled())
+
+    def _report_ready(self) -> None:
+        for kernel_id, (notebook, render) in self._pooled().items():
+            if kernel_id not in self._reported_ready and render is not None and render.done():
+                self._reported_ready.add(kernel_id)
+                self.log.info("Pre-heated kernel %s has run %s", kernel_id, notebook)
 
     def notify_connect(self, kernel_id: str) -> None:
         """A page's websocket connected: from now on the kernel is culled once it has no page left."""
@@ -58,12 +81,14 @@ class HandbookKernelManager(AsyncMappingKernelManager):
 
     async def cull_kernel_if_idle(self, kernel_id: str) -> None:
         if kernel_id in self.pooled_kernel_ids():
+            # the grace for connecting counts from the moment it leaves the pool (within one cull interval)
+            self._kept_since[kernel_id] = time.monotonic()
             return
         if kernel_id not in self._seen_connected:
-            started = self._started_at.get(kernel_id, 0.0)
-            if time.monotonic() - started < self.connect_grace:
+            if time.monotonic() - self._kept_since.get(kernel_id, 0.0) < self.connect_grace:
                 return
         await super().cull_kernel_if_idle(kernel_id)
         if kernel_id not in self._kernels:
-            self._started_at.pop(kernel_id, None)
+            self._kept_since.pop(kernel_id, None)
             self._seen_connected.discard(kernel_id)
+            self._reported_ready.discard(kernel_id)
