@@ -4,7 +4,8 @@ text that explains them, in plain Markdown (no MyST roles or directives, no exer
 For each chapter ``notebooks/NN-name.ipynb`` it writes ``<out>/NN-name.ipynb`` holding
 
 * the chapter's title and a line saying this is the live app of that chapter;
-* the chapter's import statements (only the imports: nothing heavy runs on opening);
+* the chapter's import statements, cut down to the names the app's cells use (nothing else of the
+  chapter runs on opening);
 * for every live view (a code cell calling ``<name>_explorer(...)``, not a precomputed/static
   one), the Markdown cells just before it (over any precomputed explorers between them), converted
   to plain text without the sentences about the static page, a line saying what the view shows (the
@@ -245,6 +246,30 @@ def view_summary(src: str, imports: list[str]) -> str:
     return ""
 
 
+def used_imports(imports: list[str], sources: list[str]) -> list[str]:
+    """The import statements cut down to the names that ``sources`` use (an app kernel then imports only
+    what its views need, not every module the chapter's text imports)."""
+    used: set[str] = set()
+    for src in sources:
+        tree = _parse(src)
+        if tree is not None:
+            used |= _names(tree)[1]
+            used |= {n.value.id for n in ast.walk(tree) if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name)}
+    out = []
+    for imp in imports:
+        tree = _parse(imp)
+        if tree is None:
+            continue
+        for node in tree.body:
+            if not isinstance(node, (ast.Import, ast.ImportFrom)):
+                continue
+            keep = [a for a in node.names if (a.asname or a.name).split(".")[0] in used]
+            if keep:
+                node.names = keep
+                out.append(ast.unparse(node))
+    return out
+
+
 def is_live_view(src: str) -> bool:
     names = LIVE_VIEW.findall(src)
     return bool(names) and not any(bad in n for n in names for bad in NOT_LIVE) and "precomputed_explorer" not in src
@@ -266,8 +291,7 @@ def build_app_notebook(nb: dict, chapter: str) -> dict:
          "or type a value in its box and the view recomputes through the `suspension` package. The full "
          "text, figures and exercises are in the book.*"},
         {"cell_type": "code", "metadata": {"tags": ["remove-input"]}, "outputs": [], "execution_count": None,
-         "source": "\n".join(imports + ["def glue(*args, **kwargs):  # the book's glue: nothing to record in the app",
-                                        "    pass"])},
+         "source": ""},  # the imports the kept cells use (filled in below)
     ]
     included: set[int] = set()
     for k, c in enumerate(cells):
@@ -313,6 +337,10 @@ def build_app_notebook(nb: dict, chapter: str) -> dict:
         included.add(k)
         kept.append({"cell_type": "code", "metadata": {"tags": ["remove-input"]}, "outputs": [],
                      "execution_count": None, "source": src})
+    code = [c["source"] for c in kept[2:] if c["cell_type"] == "code"]
+    kept[1]["source"] = "\n".join(used_imports(imports, code)
+                                  + ["def glue(*args, **kwargs):  # the book's glue: nothing to record in the app",
+                                     "    pass"])
     for n, c in enumerate(kept):
         c["id"] = f"app{n:02d}"
     return {"cells": kept, "metadata": nb.get("metadata", {}), "nbformat": 4, "nbformat_minor": 5}
