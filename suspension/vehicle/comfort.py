@@ -23,7 +23,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal
 
 from .._validate import choice, finite, positive
 
@@ -207,6 +206,8 @@ def weighting_sos(name: str, fs: float) -> np.ndarray:
     if fs <= 2 * WEIGHTINGS[choice("weighting", name, WEIGHTINGS)]["f2"]:
         raise ValueError(f"fs must exceed twice the {WEIGHTINGS[name]['f2']} Hz band limit, got {fs!r}")
     warp = lambda w: 2 * fs * math.tan(w / (2 * fs))  # noqa: E731
+    from scipy import signal  # imported on use: with scipy.stats it is most of the package's import time
+
     sos = []
     for b, a in _sections(name, warp):
         bz, az = signal.bilinear(b, a, fs)
@@ -217,7 +218,10 @@ def weighting_sos(name: str, fs: float) -> np.ndarray:
 
 def weight(x: np.ndarray, fs: float, name: str = "Wk") -> np.ndarray:
     """Frequency-weighted acceleration in the time domain (m/s²), causal filtering from rest."""
-    return signal.sosfilt(weighting_sos(name, fs), _signal(x))
+    sos = weighting_sos(name, fs)
+    from scipy import signal  # imported on use: with scipy.stats it is most of the package's import time
+
+    return signal.sosfilt(sos, _signal(x))
 
 
 def _signal(x: np.ndarray) -> np.ndarray:
@@ -262,6 +266,8 @@ def running_rms(x: np.ndarray, fs: float, tau: float = 1.0) -> np.ndarray:
     if tau > 1e6:
         raise ValueError(f"tau must be at most 1e6 s, got {tau!r}")
     a = math.exp(-1.0 / (_fs(fs) * tau))
+    from scipy import signal  # imported on use: with scipy.stats it is most of the package's import time
+
     y = signal.lfilter([1 - a], [1, -a], x * x)
     return np.sqrt(y)
 

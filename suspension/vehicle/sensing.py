@@ -21,7 +21,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import pade
-from scipy.signal import tf2ss
 
 from .._validate import non_negative
 from .comfort import weighting_gain
@@ -86,6 +85,8 @@ def _delay_ss(tau: float, order: int):
     taylor = [(-1.0) ** k / math.factorial(k) for k in range(2 * order + 1)]
     p, q = pade(taylor, order, order)
     scale = tau ** np.arange(order, -1, -1)
+    from scipy.signal import tf2ss  # imported on use: scipy.signal is most of the package's import time
+
     return tf2ss(p.coeffs * scale, q.coeffs * scale)
 
 
