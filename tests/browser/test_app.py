@@ -1,8 +1,9 @@
-"""The classroom app (``make app``) holds a class: four students opening chapters at once get a usable
-slider within 20 s on this machine (2 cores), a student opening a chapter from a warm pool within 3 s,
-a slider step updates the output, each kernel stays under 400 MiB, a closed tab's kernel is freed
-within 90 s, a page that is open is never culled, nothing is requested off the machine, and the app's
-notebooks carry no raw MyST, no solutions, and text for every view."""
+"""The classroom app (``make app``) holds a class: four students opening chapters at once each get a usable
+slider (every view served with its outputs), a student opening a chapter from a warm pool gets one, a
+slider step updates the output, each kernel stays under 400 MiB, a closed tab's kernel is freed within
+90 s, a page that is open is never culled, nothing is requested off the machine, and the app's notebooks
+carry no raw MyST, no solutions, and text for every view. The opening-time targets (3 s warm, 20 s cold
+with four students on 2 cores) are bench figures (bench/app_bench.py, bench/app_load_bench.py)."""
 
 from __future__ import annotations
 
