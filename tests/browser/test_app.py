@@ -22,9 +22,10 @@ spec.loader.exec_module(app_bench)
 
 # Opening times are figures of bench/app_bench.py and bench/app_load_bench.py (targets: 3 s warm, 20 s cold with
 # four students on 2 cores), not pass/fail limits here; these bounds only say that a page which has no usable
-# slider by then is broken.
-COLD_USABLE_S = 180.0   # four students at once
-WARM_USABLE_S = 60.0    # one student, kernel from the pre-heated pool
+# slider by then is broken (four students at once took 158-168 s on this shared machine at a load average of
+# 16-20, with every page's view served; one student from the warm pool 43-50 s).
+COLD_USABLE_S = 300.0   # four students at once
+WARM_USABLE_S = 120.0   # one student, kernel from the pre-heated pool
 FREED_LIMIT_S = 90.0    # a closed tab's kernel
 KERNEL_LIMIT = 400 * 2 ** 20
 
@@ -71,7 +72,8 @@ def test_four_students_at_once_then_tabs_closed(app):
     async def run():
         async with async_playwright() as p:
             b = await p.chromium.launch(executable_path=app_bench.CHROMIUM, args=app_bench.ARGS)
-            runs = await asyncio.gather(*(app_bench.session(b, url, n, duration_s=10.0, close=False) for n in names))
+            runs = await asyncio.gather(*(app_bench.session(b, url, n, duration_s=10.0, timeout_s=COLD_USABLE_S,
+                                                          close=False) for n in names))
             during = app_bench.kernels(proc)
             # an open page is never culled: 80 s with no use (longer than the 60 s idle timeout)
             await asyncio.sleep(80)
