@@ -282,7 +282,9 @@ def evaluate(corner: Corner, road: str | RandomRoad = "C", speed_kmh: float = 72
     speed_kmh : float
         km/h, at most 300.
     count, seed : int
-        Lines and phase seed of the synthesised road (:func:`~suspension.vehicle.road.iso8608_road`).
+        Lines and phase seed of the synthesised road (:func:`~suspension.vehicle.road.iso8608_road`). The lines
+        are Δn = 2.83/``count`` cycles/m apart: 400 resolve the book's cars (body-mode damping ratio ≥ 0.2) to
+        0.1 % in the road power; a lightly damped car (ζ ≈ 0.06) needs about 4 000 (400 miss up to 6 %).
     regeneration : bool
         Whether returned power charges the battery.
 

@@ -12,12 +12,13 @@ from suspension.machine.design import ARMATURE_FLUX_DENSITY, thermal_geometry
 from suspension.machine.magnets import grade
 from suspension.machine.sizing import LAMINATION_DENSITY
 from suspension.machine.thermal import iron_loss_bound, steady_state
+from suspension.system.control import road_power
 from suspension.system.control_lqr import LQRWeights, levelled_lqr, lqr
-from suspension.system.corner import Corner, evaluate, road_power_of
+from suspension.system.corner import Corner, evaluate
 from suspension.system.corner_actuator import actuator, per_turn_resistance
 from suspension.system.corner_static import GRAVITY, static_sag
 from suspension.vehicle.quarter_car import TABLE_I, QuarterCar
-from suspension.vehicle.road import ISO8608_CLASSES, ISO8608_N0
+from suspension.vehicle.road import ISO8608_CLASSES, ISO8608_N0, iso8608_road
 
 STATIC_LAWS = ("passive", "skyhook", "groundhook", "hybrid", "lqr")
 
@@ -43,16 +44,22 @@ def test_battery_is_mechanical_plus_copper_plus_drive(design, name):
 def test_suspension_absorbs_the_road_power_for_any_car(ms, mu, ks, kt, b, damper, name, road):
     """Whatever the car, the law and a parallel damper, the actuator and damper absorb π² k_t G_d(n0) n0² V.
 
-    The closed form holds for a white road velocity of infinite band; the synthesised road has 400 lines over
-    0.011–2.83 cycles/m, which for the softest, lightest cars drawn here costs up to 2 %: hence 3 %."""
+    The closed form holds for a white road velocity of infinite band, resolved finely enough. The road here
+    spans 0.011–10 cycles/m (the standard's 2.83 leaves a light wheel on a stiff tyre, hop near 17 Hz, up to
+    4.5 % of its power above the band at 50 km/h) with lines Δf = 0.02 Hz apart (the book's 400 lines leave a
+    lightly damped body mode, ζ ≈ 0.06, a few lines across its peak and miss up to 6 %). What is left is
+    below 0.2 % over the cars drawn: hence 0.5 %."""
     car = QuarterCar(sprung_mass=ms, unsprung_mass=mu, spring_stiffness=ks, tyre_stiffness=kt, damping=b)
+    road_class, speed_kmh = road
+    v = speed_kmh / 3.6
+    wide = iso8608_road(road_class, v, n_min=0.011, n_max=10.0, count=math.ceil(10.0 * v / 0.02))
     try:
-        r = evaluate(Corner(car=car, design="forced-air", controller=name, damper=damper), *road)
+        r = evaluate(Corner(car=car, design="forced-air", controller=name, damper=damper), wide, speed_kmh)
     except ValueError as e:     # a law that levelling or stability refuses on this car is not a counterexample
         assert "unstable" in str(e) or "travel weight" in str(e)
         return
-    assert r.suspension_absorbed == pytest.approx(closed_form_road_power(car, *road), rel=0.03)
-    assert road_power_of(r) == pytest.approx(closed_form_road_power(car, *road), rel=1e-9)
+    assert r.suspension_absorbed == pytest.approx(closed_form_road_power(car, *road), rel=0.005)
+    assert road_power(road_class, speed_kmh, car) == pytest.approx(closed_form_road_power(car, *road), rel=1e-9)
 
 
 def test_table_i_road_power_is_96_W_on_class_c_at_72():
