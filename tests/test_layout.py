@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import json
 import pathlib
 import subprocess
 import sys
@@ -60,11 +61,38 @@ def test_every_public_name_has_one_home():
         assert not (ROOT / f"{old}.py").exists(), old
 
 
-@pytest.mark.parametrize("module", PHYSICS_MODULES)
-def test_importing_physics_loads_no_drawing_library(module):
-    code = (f"import sys, importlib; importlib.import_module({module!r}); "
-            "bad = [m for m in ('matplotlib', 'ipywidgets', 'IPython') if m in sys.modules]; "
-            "print(','.join(bad))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+DRAWING = ("matplotlib", "ipywidgets", "IPython")
+_PROBE = (
+    "import sys, importlib, json\n"
+    "out = {}\n"
+    "for m in sys.argv[1:]:\n"
+    "    importlib.import_module(m)\n"
+    f"    out[m] = [d for d in {DRAWING!r} if d in sys.modules]\n"
+    "print(json.dumps(out))\n")
+
+
+def _drawing_loaded(modules: list[str]) -> dict[str, list[str]]:
+    """The drawing libraries in ``sys.modules`` after importing each of ``modules`` in turn, in one fresh
+    interpreter (cumulative: an entry also shows what an earlier module loaded)."""
+    out = subprocess.run([sys.executable, "-c", _PROBE, *modules], capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "", f"{module} loads {out.stdout.strip()}"
+    return json.loads(out.stdout.splitlines()[-1])
+
+
+@pytest.fixture(scope="module")
+def drawing_libraries() -> dict[str, list[str]]:
+    """What importing each physics module loads of the drawing libraries, as if imported alone.
+
+    One interpreter imports them all (imports only add to ``sys.modules``, so when nothing is loaded at the
+    end, no module loads anything alone either); only when something is, each module is imported again in an
+    interpreter of its own, so that the failure names the module that loads it.
+    """
+    together = _drawing_loaded(PHYSICS_MODULES)
+    if not any(together.values()):
+        return together
+    return {m: _drawing_loaded([m])[m] for m in PHYSICS_MODULES}
+
+
+@pytest.mark.parametrize("module", PHYSICS_MODULES)
+def test_importing_physics_loads_no_drawing_library(module, drawing_libraries):
+    assert drawing_libraries[module] == [], f"{module} loads {','.join(drawing_libraries[module])}"
