@@ -23,8 +23,8 @@ SLOW = (
     "book/*",             # book builds and what they weigh
     "*page_weight*",
     "*book_build*",
-    "*test_install.py",   # fresh virtual environments with pip install
-    "*test_nbval_stall*",  # repeated notebook executions at the socket level
+    "package/test_fresh_install*",  # fresh virtual environments with pip install
+    "tools/test_hardened_output_widget*",  # repeated notebook executions at the socket level
 )
 
 

@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[1] / "suspension"
+ROOT = pathlib.Path(__file__).resolve().parents[2] / "suspension"
 PHYSICS = ("vehicle", "machine", "drive", "rig", "system")
 NO_DRAWING = (*PHYSICS, "report")
 LOOSE_ALLOWED = 6

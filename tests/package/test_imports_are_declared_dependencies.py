@@ -19,7 +19,7 @@ import pytest
 
 from suspension._extras import ensure, require
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "suspension"
 PHYSICS = ("vehicle", "machine", "drive", "rig", "system")
 MISSING = "suspension_test_module_that_is_not_installed"

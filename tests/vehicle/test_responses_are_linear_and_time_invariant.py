@@ -1,6 +1,6 @@
 """Property-based checks of the physics over broad, *valid* parameters (every example reaches the
 computation; counted): linearity, time invariance, static gains and the invariant point. Invalid
-input is fuzzed separately in test_vehicle_fuzz.py."""
+input is fuzzed separately in test_vehicle_functions_reject_bad_input_by_name.py."""
 
 import math
 

@@ -17,7 +17,7 @@ import pathlib
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[1] / "suspension"
+ROOT = pathlib.Path(__file__).resolve().parents[2] / "suspension"
 LAYERS = (("_validate", "_extras", "paper"), ("vehicle",), ("machine",), ("drive",), ("rig",), ("system",), ("report",),
           ("views",))
 """Bottom to top; the names in one tuple share a layer (and do not import each other)."""
