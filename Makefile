@@ -65,12 +65,16 @@ book: setup
 	@echo "(or serve it: $(PY) -m http.server -d _build/html 8000 --bind 127.0.0.1, then http://127.0.0.1:8000)"
 	-@if [ -n "$$DISPLAY" ]; then $(PY) -m webbrowser -t "file://$(CURDIR)/$(HTML)" >/dev/null 2>&1; fi
 
-test-package: setup
-	$(PY) -m pytest tests -q --ignore=tests/browser
+# Two pytest-xdist workers; --dist loadfile keeps each file on one worker, so that a module-scoped fixture
+# (a simulation, the install tests' venvs) is computed once
+XDIST := -n 2 --dist loadfile
 
-# the package tests without those marked slow (tests/conftest.py marks them by path): minutes, not tens
+test-package: setup
+	$(PY) -m pytest tests -q --ignore=tests/browser $(XDIST)
+
+# the package tests without those marked slow (tests/conftest.py: by path, or a @pytest.mark.slow with its reason)
 test-fast: setup
-	$(PY) -m pytest tests -q -m "not slow"
+	$(PY) -m pytest tests -q -m "not slow" $(XDIST)
 
 # configuration in pyproject.toml ([tool.ruff], [tool.mypy])
 LINTED := suspension tests tools bench book/_ext book/api_ext
@@ -82,9 +86,10 @@ typecheck: setup
 
 # nbval executes every chapter: each cell must run without error, and each cell
 # tagged `nbval-check-output` (cell metadata, so readers never see it) must print what is stored in the notebook (after tests/nbval_sanitize.cfg).
+# (two chapters at a time: --dist loadfile keeps every cell of a chapter in one worker's kernel, in order)
 test-notebooks: setup
 	MPLBACKEND=Agg $(PY) -m pytest --nbval-lax --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg \
-	  -p no:cacheprovider notebooks -q
+	  -p no:cacheprovider notebooks -q $(XDIST)
 
 # Re-record, on purpose, the outputs nbval compares; prints every changed number (old -> new) first.
 record: setup

@@ -1,8 +1,10 @@
-"""Test-session setup: figures off screen, and the ``slow`` marker set by path.
+"""Test-session setup: figures off screen, and the ``slow`` marker set by path or by name.
 
 ``slow`` marks what needs a built book, a browser, a fresh virtual environment or minutes of repeated
 executions: every test under the folders and files matched by :data:`SLOW`, so that new files there are
-covered without a decorator. ``make test-fast`` runs ``pytest -m "not slow"``; ``make test`` runs all.
+covered without a decorator, and the tests named in :data:`SLOW_TESTS` (wherever their file lives); a
+single long test elsewhere carries ``@pytest.mark.slow`` with its reason. ``make test-fast`` runs
+``pytest -m "not slow"``; ``make test`` runs all.
 """
 
 from __future__ import annotations
@@ -27,6 +29,11 @@ SLOW = (
     "tools/test_hardened_output_widget*",  # repeated notebook executions at the socket level
 )
 
+# test functions, by name, that are slow wherever their file is (name: why)
+SLOW_TESTS = {
+    "test_process_pool_and_dask_give_the_serial_result": "starts a process pool and a Dask cluster for one FEA",
+}
+
 
 def is_slow(path: Path) -> bool:
     """Whether the test file at ``path`` belongs to the slow set (see :data:`SLOW`)."""
@@ -39,5 +46,5 @@ def is_slow(path: Path) -> bool:
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if is_slow(Path(item.path)):
+        if is_slow(Path(item.path)) or getattr(item, "originalname", item.name) in SLOW_TESTS:
             item.add_marker(pytest.mark.slow)

@@ -5,8 +5,10 @@
 * ``pip install .`` alone: the physics subpackages import, and what needs an extra raises ``ImportError``
   saying ``pip install "suspension[<extra>]"``, never a bare ``ModuleNotFoundError``.
 
-Both install against the exact versions of requirements.txt (as constraints), through pip's own cache and
-the configured indexes. They take minutes: they are ``slow`` (tests/conftest.py).
+The clone is built into a wheel once (``pip wheel --no-deps``) and both venvs install that wheel, side by
+side, against the exact versions of requirements.txt (as constraints), through pip's own cache (filled by
+``make setup``) and the configured indexes. They take minutes: they are ``slow`` (tests/conftest.py); under
+pytest-xdist they need ``--dist loadfile`` (one worker builds the venvs once).
 """
 
 from __future__ import annotations
@@ -74,17 +76,44 @@ def constraints(tmp_path_factory) -> Path:
     return path
 
 
-def _venv_with(tmp: Path, target: str, clone: Path, constraints: Path) -> tuple[Path, float]:
-    """A fresh venv in ``tmp`` with ``pip install <target>`` (non-editable); its python and the install time (s)."""
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory, clone) -> Path:
+    """The package built once from the clean clone (``pip wheel --no-deps``), as a user's ``pip install .``
+    builds it; both venvs install this one wheel."""
+    out = tmp_path_factory.mktemp("wheel")
+    r = _run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--wheel-dir", str(out), str(clone)],
+             cwd=clone)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    (built,) = out.glob("suspension-*.whl")
+    return built
+
+
+def _venv_with(tmp: Path, target: str, constraints: Path) -> tuple[Path, float]:
+    """A fresh venv in ``tmp`` with ``pip install <target>`` (a built wheel, never editable); its python and
+    the install time (s). ``--no-compile``: the tests import a fraction of what ``[all]`` installs, and
+    Python compiles what is imported on first import anyway."""
     venv = tmp / "venv"
     r = _run([sys.executable, "-m", "venv", str(venv)], cwd=tmp)
     assert r.returncode == 0, r.stderr
     python = venv / "bin" / "python"
     start = time.perf_counter()
-    r = _run([str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
-              "-c", str(constraints), target], cwd=clone)
+    r = _run([str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "--no-compile",
+              "-c", str(constraints), target], cwd=tmp)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return python, time.perf_counter() - start
+
+
+@pytest.fixture(scope="module")
+def installs(tmp_path_factory, wheel, constraints) -> dict[str, tuple[Path, Path]]:
+    """Both fresh venvs, installed side by side (two cores): ``"all"`` with ``<wheel>[all]``, ``"core"``
+    with the wheel alone; each as (its python, its folder)."""
+    targets = {"all": f"{wheel}[all]", "core": str(wheel)}
+    tmps = {name: tmp_path_factory.mktemp(name) for name in targets}
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        done = dict(zip(targets, pool.map(lambda n: _venv_with(tmps[n], targets[n], constraints), targets)))
+    for name, (_, seconds) in done.items():
+        print(f"\npip install {targets[name].rsplit('/', 1)[-1]} into a fresh venv: {seconds:.0f} s")
+    return {name: (python, tmps[name]) for name, (python, _) in done.items()}
 
 
 def _import_all(python: Path, cwd: Path) -> dict:
@@ -94,19 +123,13 @@ def _import_all(python: Path, cwd: Path) -> dict:
 
 
 @pytest.fixture(scope="module")
-def full_install(tmp_path_factory, clone, constraints):
-    tmp = tmp_path_factory.mktemp("all")
-    python, seconds = _venv_with(tmp, ".[all]", clone, constraints)
-    print(f"\npip install '.[all]' into a fresh venv: {seconds:.0f} s")
-    return python, tmp
+def full_install(installs):
+    return installs["all"]
 
 
 @pytest.fixture(scope="module")
-def core_install(tmp_path_factory, clone, constraints):
-    tmp = tmp_path_factory.mktemp("core")
-    python, seconds = _venv_with(tmp, ".", clone, constraints)
-    print(f"\npip install . into a fresh venv: {seconds:.0f} s")
-    return python, tmp
+def core_install(installs):
+    return installs["core"]
 
 
 def test_the_full_install_imports_every_module_from_site_packages(full_install):

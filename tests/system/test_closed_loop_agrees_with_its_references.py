@@ -47,6 +47,7 @@ def test_step_convergence_of_the_switching_instants():
         np.testing.assert_allclose(a.switch_times[ph], b.switch_times[ph], atol=5e-8)
 
 
+@pytest.mark.slow  # the fixed-step reference: 50 000 RK4 steps of 0.2 µs
 def test_compiled_loop_against_fixed_step_reference():
     """RK4 at 0.2 µs with the bands checked after each step: each instant lags by about one step per event."""
     a = simulate_loop(road=table_ii_road(), duration=0.01)
@@ -84,6 +85,7 @@ def test_local_frequency_follows_the_closed_form(case3):
         assert np.percentile(rel, 99) < 0.01 and np.median(rel) < 1e-3
 
 
+@pytest.mark.slow  # 0.3 s of the held-θ loop, stepped in numpy
 def test_held_theta_overshoots_eq_25():
     """The artefact the compiled loop removes: each θ refresh makes the reference jump by I·Δθ."""
     r = simulate_loop(road=table_iii_road(3), duration=0.3, method="held-theta")

@@ -343,6 +343,7 @@ def test_drive_power_balance():
     assert burnt == pytest.approx(p["drawn"]) and burnt > p["battery"]
 
 
+@pytest.mark.slow  # whole road periods of the event-driven closed loop
 def test_drive_power_against_event_driven_closed_loop():
     """Mean bridge power of our phasor + drive model against the event-driven hysteresis loop of
     suspension.system.closed_loop (skyhook, lossless switches) over whole road periods in steady state."""

@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
@@ -67,6 +68,7 @@ def nbval(notebook: Path, pythonpath: Path | None) -> subprocess.CompletedProces
                           cwd=notebook.parent, env=env, capture_output=True, text=True, timeout=600)
 
 
+@pytest.mark.slow  # three executions of chapter 1's first cells in fresh kernels (a recording, two nbval runs)
 def test_planted_model_change_fails_nbval_and_unchanged_passes(tmp_path):
     notebook = truncated_copy(tmp_path)
     assert nbval_record.main(["--allow-rich", str(notebook)]) == 0

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -47,6 +48,7 @@ def nbval(path: Path) -> subprocess.CompletedProcess:
                           env={**__import__("os").environ, "MPLBACKEND": "Agg"})
 
 
+@pytest.mark.slow  # five notebook executions in fresh kernels (two recordings, two nbval runs, one check)
 def test_record_stores_only_compared_outputs_reproducibly_and_nbval_checks_them(tmp_path, capsys):
     nb_path = tmp_path / "chapter.ipynb"
     make(nb_path, "294.04")

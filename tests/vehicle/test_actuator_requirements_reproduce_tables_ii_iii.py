@@ -114,6 +114,7 @@ def test_design_envelope_is_case_3():
     assert env["max_velocity"] < paper.TABLE_IV["peak_velocity_m_s"]
 
 
+@pytest.mark.slow  # the whole reproduction, in a fresh interpreter (python -m suspension reproduce --json)
 def test_reproduce_cli_json():
     out = subprocess.run([sys.executable, "-m", "suspension", "reproduce", "--json"], capture_output=True,
                          text=True, check=True).stdout
@@ -137,6 +138,7 @@ def test_reproduce_cli_json():
     assert by_key[("experiment", 1, "equivalent_damping")]["computed"] == pytest.approx(1350, rel=0.05)
 
 
+@pytest.mark.slow  # the whole reproduction again, in a fresh interpreter, for the text table
 def test_reproduce_cli_text():
     out = subprocess.run([sys.executable, "-m", "suspension", "reproduce"], capture_output=True, text=True, check=True).stdout
     assert "rms_force" in out and "start-up" in out and "steady-state" in out

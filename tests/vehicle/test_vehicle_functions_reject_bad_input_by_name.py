@@ -108,6 +108,7 @@ def reach(counter: Counter, threshold: float = 0.9):
     assert counter.ok / counter.total >= threshold, f"only {counter.ok}/{counter.total} examples reached the computation"
 
 
+@pytest.mark.slow  # Hypothesis: 40 random cars and roads, each through every response and requirement
 def test_valid_quarter_car_and_responses_reach_the_physics():
     c = Counter()
 

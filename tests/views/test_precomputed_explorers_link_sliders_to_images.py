@@ -154,6 +154,7 @@ def test_render_error_is_a_message_at_that_setting():
     assert plt.get_fignums() == []  # every rendered figure was closed
 
 
+@pytest.mark.slow  # page weight: renders every image of a full-size explorer
 def test_page_weight_of_a_full_explorer():
     """60 precomputed line plots stay well inside a page's 8 MB budget, and palette PNGs are smaller."""
     a = Axis("C", "C (N·s/m)", list(np.linspace(0, 8000, 10)), 0.0, "{:.0f}")
