@@ -86,7 +86,7 @@ def test_one_axis_tree_links_labels_and_images():
     # distinct settings give distinct images
     assert len(set(explorer_images(view))) == 4
     meta = view.children[0].value
-    assert "hb-meta" in meta and "test_views_static:render" in meta and "190000" in meta
+    assert "hb-meta" in meta and f"{__name__.rsplit('.', 1)[-1]}:render" in meta and "190000" in meta
     note = view.children[-1].value
     assert "4 settings" in note and "C (N·s/m) ∈ {0, 1000, 3000, 190000}" in note
     assert "make app" in note and "launch buttons" in note and "paper Table I" in note
