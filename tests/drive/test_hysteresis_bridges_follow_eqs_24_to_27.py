@@ -103,6 +103,7 @@ def test_hysteresis_law_with_band():
     assert br.voltage(0.3, -50.0) == -50.0 and br.voltage(-0.3, 50.0) == 50.0  # inside the band: unchanged
 
 
+@pytest.mark.slow  # the fixed-step reference: 50 000 steps of 1 µs
 def test_closed_loop_matches_fixed_step_reference():
     a = simulate_loop(road=table_ii_road(), duration=0.05)
     b = simulate_loop_fixed_step(road=table_ii_road(), duration=0.05, dt=1e-6)

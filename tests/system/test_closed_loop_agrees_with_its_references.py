@@ -20,6 +20,7 @@ def case3():
     return simulate_loop(road=table_iii_road(3), duration=1.0, sample_time=5e-6)
 
 
+@pytest.mark.slow  # 20 ms of the held-θ loop refreshed every 2 µs, stepped in numpy
 def test_switching_instants_and_energy_agree_with_the_held_theta_loop_at_short_hold():
     """The pure-numpy closed form with θ refreshed every 2 µs converges to the continuous-θ loop.
 
