@@ -86,7 +86,7 @@ def test_one_axis_tree_links_labels_and_images():
     # distinct settings give distinct images
     assert len(set(explorer_images(view))) == 4
     meta = view.children[0].value
-    assert "hb-meta" in meta and "test_views_static:render" in meta and "190000" in meta
+    assert "hb-meta" in meta and f"{__name__.rsplit('.', 1)[-1]}:render" in meta and "190000" in meta
     note = view.children[-1].value
     assert "4 settings" in note and "C (N·s/m) ∈ {0, 1000, 3000, 190000}" in note
     assert "make app" in note and "launch buttons" in note and "paper Table I" in note
@@ -154,6 +154,7 @@ def test_render_error_is_a_message_at_that_setting():
     assert plt.get_fignums() == []  # every rendered figure was closed
 
 
+@pytest.mark.slow  # page weight: renders every image of a full-size explorer
 def test_page_weight_of_a_full_explorer():
     """60 precomputed line plots stay well inside a page's 8 MB budget, and palette PNGs are smaller."""
     a = Axis("C", "C (N·s/m)", list(np.linspace(0, 8000, 10)), 0.0, "{:.0f}")
