@@ -9,11 +9,19 @@ single long test elsewhere carries ``@pytest.mark.slow`` with its reason. ``make
 
 from __future__ import annotations
 
+import os
 from fnmatch import fnmatch
 from pathlib import Path
 
 import matplotlib
 import pytest
+from hypothesis import settings
+
+# On CI (``.ci/run`` exports CI=1) Hypothesis draws the same examples every run, so that a red run is one that
+# any later run reproduces; at a desk it explores new examples each time (and keeps failures in .hypothesis/).
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 matplotlib.use("Agg")
 

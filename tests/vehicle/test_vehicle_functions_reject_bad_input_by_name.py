@@ -255,7 +255,8 @@ def test_invalid_input_raises_value_error_naming_it(call, name):
 @given(st.one_of(st.integers(-5, 10), st.floats(allow_nan=True), st.text(max_size=3), st.none(),
                  st.lists(st.integers(), max_size=2)))
 def test_table_iii_case_is_1_2_or_3(case):
-    if case in (1, 2, 3) and not isinstance(case, bool):
+    """A case is the integer 1, 2 or 3; a float such as 1.0 or a bool is refused, as every count in the package."""
+    if isinstance(case, int) and not isinstance(case, bool) and case in (1, 2, 3):
         assert rd.table_iii_road(case).components
     else:
         with pytest.raises(ValueError, match="case"):
