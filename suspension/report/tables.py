@@ -13,15 +13,35 @@ report is a list of rows. The API:
   ``fields`` is a sequence of field names or :class:`Column`\\ s (a name is ``Column(name)``).
 * ``as_json(rows, fields=None, ensure_ascii=True)`` — the rows as a JSON list (indent 1), each row reduced
   to ``fields`` in that order when given (a missing field raises ``ValueError``).
+* ``table(rows, fields, sep="  ", rule="-")`` and ``frame_table(frame, index=True, **to_string)`` — the
+  same text as :class:`Table`, an object a notebook shows: its ``text/plain`` is the text table
+  (``format_table``, or the frame's ``to_string``: what nbval compares), and in the book's build
+  (environment variable :data:`BOOK_OUTPUTS` set) also a ``text/html`` table of the same cells, with
+  each cell's column header in ``data-label`` so that the book's style sheet can show each row as a
+  card on a phone instead of a line wider than the screen.
 """
 
 from __future__ import annotations
 
+import html
 import json
+import os
+import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from html.parser import HTMLParser
 
 Row = dict[str, object]
+
+#: Environment variable that the book's build sets (``book/_ext/handbook_site.py``) for the kernels it
+#: runs: notebook outputs then also carry what only the web pages use (HTML tables, phone-size figures).
+#: Elsewhere (nbval, JupyterLab, Voilà) outputs stay plain text, as nbval compares them.
+BOOK_OUTPUTS = "SUSPENSION_BOOK_OUTPUTS"
+
+
+def book_outputs() -> bool:
+    """Whether the book's build runs this kernel (:data:`BOOK_OUTPUTS` set to ``1``)."""
+    return os.environ.get(BOOK_OUTPUTS, "") == "1"
 
 
 @dataclass(frozen=True)
@@ -93,3 +113,117 @@ def as_json(rows: Sequence[Row], fields: Sequence[str] | None = None, ensure_asc
             raise ValueError(f"rows lack the fields {missing}")
         rows = [{f: r[f] for f in fields} for r in rows]
     return json.dumps(list(rows), indent=1, ensure_ascii=ensure_ascii)
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table as a notebook shows it: ``text`` as ``text/plain`` (what ``print`` would show and what
+    nbval compares) and, in the book's build (:func:`book_outputs`), ``header`` and ``rows`` (cell texts)
+    as a ``text/html`` table of class ``hb-table``: a row is a card of "header: value" lines on a phone.
+
+    ``label_columns`` leading columns (the index of a data frame) name their row: shown as its title."""
+
+    text: str
+    header: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+    label_columns: int = 0
+
+    def __post_init__(self):
+        if any(len(r) != len(self.header) for r in self.rows):
+            raise ValueError("rows must each have one cell per header")
+        if not 0 <= self.label_columns <= len(self.header):
+            raise ValueError(f"label_columns must be between 0 and {len(self.header)}, got {self.label_columns}")
+
+    def __str__(self) -> str:
+        return self.text
+
+    def _repr_pretty_(self, p, cycle) -> None:  # IPython's text/plain
+        p.text(self.text)
+
+    def _repr_mimebundle_(self, include=None, exclude=None) -> dict[str, str]:
+        bundle = {"text/plain": self.text}
+        if book_outputs():
+            bundle["text/html"] = self.html()
+        return bundle
+
+    def html(self) -> str:
+        """The cells as an HTML table: numbers right-aligned (class ``hb-num``), every body cell labelled
+        with its column's header (``data-label``)."""
+        def cell(tag: str, text: str, k: int) -> str:
+            cls = ["hb-label"] if k < self.label_columns else []
+            if _NUMBER.fullmatch(text.strip()):
+                cls.append("hb-num")
+            attrs = f' class="{" ".join(cls)}"' if cls else ""
+            if tag == "td" and self.header[k]:
+                attrs += f' data-label="{html.escape(self.header[k])}"'
+            return f"<{tag}{attrs}>{html.escape(text)}</{tag}>"
+
+        head = "".join(cell("th", h, k) for k, h in enumerate(self.header))
+        body = "".join("<tr>" + "".join(cell("td", t, k) for k, t in enumerate(r)) + "</tr>" for r in self.rows)
+        return f'<table class="hb-table"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+#: a cell that holds one number (right-aligned in the HTML table)
+_NUMBER = re.compile(r"[-+−]?(\d[\d ,]*(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*%?|[-+−]?inf|—|–")
+
+
+def table(rows: Sequence[Row], fields: Sequence[str | Column], sep: str = "  ", rule: str = "-") -> Table:
+    """``rows`` as a :class:`Table`: the text of :func:`format_table` and the same cells."""
+    cols = _columns(fields)
+    cells = tuple(tuple(c.cell(r) for c in cols) for r in rows)
+    return Table(format_table(rows, cols, sep=sep, rule=rule), tuple(c.title for c in cols), cells)
+
+
+class _Cells(HTMLParser):
+    """The cell texts of pandas' ``to_html``: the last header row and every body row."""
+
+    def __init__(self):
+        super().__init__()
+        self.head: list[list[str]] = []
+        self.body: list[list[str]] = []
+        self._part = self._row = self._cell = None
+
+    def handle_starttag(self, tag, attrs):
+        if tag in ("thead", "tbody"):
+            self._part = self.head if tag == "thead" else self.body
+        elif tag == "tr" and self._part is not None:
+            self._row = []
+            self._part.append(self._row)
+        elif tag in ("td", "th") and self._row is not None:
+            self._cell = []
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self._cell is not None:
+            self._row.append("".join(self._cell).strip())
+            self._cell = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell.append(data)
+
+
+def frame_table(frame, index: bool = True, **to_string) -> Table:
+    """A pandas data frame as a :class:`Table`: the text is ``frame.to_string(index=index, **to_string)``
+    exactly; the cells are pandas' own formatting of each value (``to_html`` with the same options), each
+    index level a column headed by its name.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The table (any index; its columns one level).
+    index : bool
+        Show the index (as the leading columns, which name each row).
+    **to_string
+        More options of ``DataFrame.to_string`` shared with ``to_html`` (``na_rep``, ``float_format``,
+        ``formatters``...).
+    """
+    if not hasattr(frame, "to_string") or not hasattr(frame, "to_html"):
+        raise ValueError(f"frame must be a pandas DataFrame, got {type(frame).__name__}")
+    text = frame.to_string(index=index, **to_string)
+    parser = _Cells()
+    parser.feed(frame.to_html(index=index, sparsify=False, index_names=False, border=0, **to_string))
+    levels = frame.index.nlevels if index else 0
+    names = [str(n) if n is not None else "" for n in frame.index.names] if index else []
+    header = names + [str(c) for c in frame.columns]
+    rows = tuple(tuple(r) for r in parser.body if len(r) == len(header))
+    return Table(text, tuple(header), rows, label_columns=levels)

@@ -44,3 +44,41 @@ def test_bad_column_raises():
         Column("x", align="^")
     with pytest.raises(ValueError, match="width"):
         Column("x", width=-1)
+
+
+def test_table_shows_the_text_and_in_the_book_an_html_table_of_the_same_cells(monkeypatch):
+    import html as _html
+    import re
+
+    from suspension.report.tables import BOOK_OUTPUTS, table
+
+    t = table(ROWS, ["name", Column("x", fmt=".3g", align=">", missing="n/a"), Column("n", align=">")])
+    assert str(t) == format_table(ROWS, ["name", Column("x", fmt=".3g", align=">", missing="n/a"),
+                                         Column("n", align=">")])
+    monkeypatch.delenv(BOOK_OUTPUTS, raising=False)
+    assert t._repr_mimebundle_() == {"text/plain": t.text}  # what nbval compares: text only
+    monkeypatch.setenv(BOOK_OUTPUTS, "1")
+    page = t._repr_mimebundle_()["text/html"]
+    cells = re.findall(r'<td([^>]*)>(.*?)</td>', page)
+    assert [_html.unescape(c) for _, c in cells] == [x for r in t.rows for x in r]
+    assert len(cells) == len(ROWS) * 3
+    # every value carries its column's header, numbers are marked for right alignment
+    assert all(f'data-label="{h}"' in a for (a, _), h in zip(cells, ["name", "x", "n"] * len(ROWS)))
+    assert ["hb-num" in a for a, _ in cells] == [False, True, True, False, False, True]  # "n/a" is text
+
+
+def test_frame_table_keeps_pandas_text_and_formatting():
+    pd = pytest.importorskip("pandas")
+    from suspension.report.tables import frame_table
+
+    frame = pd.DataFrame({"class": ["A", "A", "B"], "v": [30, 50, 30], "a_w (m/s²)": [0.1724, 0.2, None]})
+    frame = frame.set_index(["class", "v"])
+    t = frame_table(frame, na_rep="—")
+    assert t.text == frame.to_string(na_rep="—")
+    assert t.header == ("class", "v", "a_w (m/s²)")
+    assert t.label_columns == 2
+    # the same digits as the text, every index level on every row
+    assert t.rows == (("A", "30", "0.1724"), ("A", "50", "0.2000"), ("B", "30", "—"))
+    assert frame_table(frame.reset_index(), index=False).header == ("class", "v", "a_w (m/s²)")
+    with pytest.raises(ValueError, match="frame"):
+        frame_table([1, 2])
