@@ -53,3 +53,42 @@ def test_suspension_styles_distinguishable():
     for k in kinds:
         ax.plot([0, 1], [0, 1], **style.SUSPENSION_STYLE[k])
     plt.close(fig)
+
+
+def test_phone_picture_draws_the_figure_narrower_with_the_same_fonts():
+    import base64
+    import io
+    import re
+
+    from PIL import Image
+
+    fig, ax = style.figure(size="wide")
+    ax.plot([0, 1], [0, 1], label="curve")
+    ax.legend()
+    page = style.picture_html(fig)
+    wide, phone = [Image.open(io.BytesIO(base64.b64decode(m)))
+                   for m in re.findall(r'(?:src|srcset)="data:image/png;base64,([^"]+)"', page)[::-1]]
+    assert f"max-width: {style.PHONE_BREAKPOINT_PX}px" in page
+    assert abs(wide.width - style.FIGSIZE["wide"][0] * style.DPI) < 0.1 * style.DPI * 7
+    assert phone.width <= (style.PHONE_WIDTH + 0.4) * style.DPI < wide.width
+    # shown in a 360 px column, the legend's points measure at least 9 CSS px
+    assert style.RC["legend.fontsize"] / 72 * style.DPI * min(1.0, 360 / phone.width) >= 9
+    assert tuple(fig.get_size_inches()) == style.FIGSIZE["wide"]  # the figure is left as it was
+    small, _ = style.figure(size=(4.0, 3.0))
+    assert style.picture_html(small) is None
+    plt.close("all")
+
+
+def test_phone_image_stacks_a_row_of_panels():
+    import io
+
+    from PIL import Image
+
+    fig, axes = style.figure(1, 3, size="row3")
+    specs = [ax.get_subplotspec() for ax in axes]
+    phone = Image.open(io.BytesIO(style.png_bytes(fig, style.PHONE_WIDTH)))
+    assert phone.height > 1.5 * phone.width  # three panels one above the other
+    assert [ax.get_subplotspec() for ax in axes] == specs
+    with pytest.raises(ValueError, match="width"):
+        style.png_bytes(fig, -1.0)
+    plt.close("all")

@@ -32,6 +32,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from PIL import Image as PILImage
 
+from ..report.tables import book_outputs
 from . import style
 
 MAX_AXES = 2
@@ -54,7 +55,11 @@ CSS = """<style>
 .hb-explorer .hb-numbers td, .hb-explorer .hb-numbers th { padding: 1px 8px; text-align: right; }
 .hb-explorer .hb-note { font-size: 0.85em; color: #444; line-height: 1.35; }
 .hb-msg { color: #b00; }
-</style>"""
+.hb-explorer img.hb-phone-only { display: none !important; }
+@media (max-width: PHONEpx) {
+  .hb-explorer img.hb-phone-only { display: block !important; }
+  .hb-explorer img.hb-wide-only { display: none !important; } }
+</style>""".replace("PHONE", str(style.PHONE_BREAKPOINT_PX))
 
 
 @dataclass(frozen=True)
@@ -141,6 +146,7 @@ def _cell(render: Callable, kwargs: dict[str, Any], where: str) -> w.Widget:
     try:
         fig, numbers = render(**kwargs)
         width = fig.shape[1] if isinstance(fig, np.ndarray) else int(round(fig.get_figwidth() * style.DPI))
+        phone = _phone_png(fig)
         png = _png(fig)
     except Exception as err:  # shown to the reader at that grid point, as the live view would
         first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
@@ -148,9 +154,29 @@ def _cell(render: Callable, kwargs: dict[str, Any], where: str) -> w.Widget:
     image = w.Image(value=png, format="png",
                     layout=w.Layout(width="100%", max_width=f"{width}px", height="auto"))
     image.add_class("hb-figure")
+    images = [image]
+    if phone is not None:  # the book's pages show this one instead on a phone (CSS above)
+        image.add_class("hb-wide-only")
+        small = w.Image(value=phone[0], format="png",
+                        layout=w.Layout(width="100%", max_width=f"{phone[1]}px", height="auto"))
+        small.add_class("hb-figure")
+        small.add_class("hb-phone-only")
+        images.append(small)
     text = w.HTML(numbers or "")
     text.add_class("hb-numbers")
-    return w.VBox([image, text], layout=w.Layout(width="100%"))
+    return w.VBox([*images, text], layout=w.Layout(width="100%"))
+
+
+def _phone_png(fig) -> tuple[bytes, int] | None:
+    """In the book's build, a figure too wide for a phone drawn again at phone width
+    (:func:`style.png_bytes`: same fonts, panels stacked), as a palette PNG with its width in px;
+    otherwise ``None``."""
+    if isinstance(fig, np.ndarray) or not book_outputs() or not style.needs_phone_image(fig):
+        return None
+    png = style.png_bytes(fig, style.PHONE_WIDTH)
+    with PILImage.open(io.BytesIO(png)) as img:
+        pixels = np.asarray(img.convert("RGB"))
+    return _png(pixels), pixels.shape[1]
 
 
 def _grid_text(axes: Sequence[Axis]) -> str:

@@ -11,11 +11,18 @@ Sizes are in inches (matplotlib's unit), fonts in points; at :data:`DPI` = 100 a
 
 from __future__ import annotations
 
+import base64
+import io
 from typing import Any
 
 import matplotlib as mpl
+import matplotlib.gridspec  # noqa: F401  (mpl.gridspec)
 import matplotlib.pyplot as plt
 from cycler import cycler
+from matplotlib.figure import Figure
+from PIL import Image as PILImage
+
+from ..report.tables import book_outputs
 
 DPI = 100  # px per inch of figures shown in the pages and rasterised by the static explorers
 
@@ -105,3 +112,117 @@ def figure(nrows: int = 1, ncols: int = 1, size: str | tuple[float, float] = "wi
     apply()
     kw.setdefault("layout", "constrained")
     return plt.subplots(int(nrows), int(ncols), figsize=figsize, **kw)
+
+
+#: On a phone the book's column is about 360 CSS px wide: a figure drawn 7 in (700 px) wide is shown at
+#: about half its size and its 10.5 pt legend at 7 px. So the book's build also draws each figure wider
+#: than :data:`PHONE_MAX_WIDTH` at :data:`PHONE_WIDTH` (same fonts: the text keeps its size and the
+#: plot gets narrower; a row of panels is stacked into a column) and the page serves that image below
+#: :data:`PHONE_BREAKPOINT_PX`. Shown in a 360 px column, a 4 in (400 px) image keeps 90 % of its size:
+#: 10.5 pt measures 13 CSS px and the smallest legend (7 pt) 9 px.
+PHONE_WIDTH = 4.0
+PHONE_MAX_WIDTH = 4.4
+PHONE_BREAKPOINT_PX = 600
+
+
+def _row_of_panels(fig) -> list | None:
+    """The axes of ``fig`` when they are exactly one row of two panels or more of one grid (no other
+    axes, such as a colour bar), in order; else ``None``."""
+    axes = fig.get_axes()
+    specs = [ax.get_subplotspec() for ax in axes]
+    if len(axes) < 2 or any(sp is None for sp in specs):
+        return None
+    grid = specs[0].get_gridspec()
+    if grid.nrows != 1 or grid.ncols != len(axes) or any(sp.get_gridspec() is not grid for sp in specs):
+        return None
+    cols = [sp.colspan.start for sp in specs]
+    if sorted(cols) != list(range(len(axes))) or any(len(sp.colspan) != 1 for sp in specs):
+        return None
+    return [ax for _, ax in sorted(zip(cols, axes), key=lambda t: t[0])]
+
+
+def png_bytes(fig, width: float | None = None) -> bytes:
+    """``fig`` as a PNG at :data:`DPI`, cropped to its drawn content as the inline backend does; with
+    ``width``, drawn that many inches wide, a row of panels stacked into a column (each panel 0.8 of the
+    figure's height); the figure is left as it was.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    width : float, optional
+        Width in inches to draw it at (positive); ``None``: as it is.
+    """
+    if width is not None and not 0 < width < 40:
+        raise ValueError(f"width must be between 0 and 40 inches, got {width!r}")
+    size = tuple(fig.get_size_inches())
+    row = _row_of_panels(fig) if width is not None else None
+    specs = [ax.get_subplotspec() for ax in row] if row else []
+    buf = io.BytesIO()
+    try:
+        if row:
+            column = mpl.gridspec.GridSpec(len(row), 1, figure=fig)
+            for k, ax in enumerate(row):
+                ax.set_subplotspec(column[k])
+            fig.set_size_inches(width, 0.8 * size[1] * len(row))
+        elif width is not None:
+            fig.set_size_inches(width, size[1])
+        fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
+    finally:
+        for ax, sp in zip(row or [], specs):
+            ax.set_subplotspec(sp)
+        fig.set_size_inches(*size)
+    return buf.getvalue()
+
+
+def palette_png(png: bytes) -> bytes:
+    """A PNG re-encoded with a 256-colour palette (as the static explorers store theirs): 2-4 times
+    smaller for line plots, the same to the eye for the colour maps of the handbook."""
+    with PILImage.open(io.BytesIO(png)) as img:
+        small = img.convert("RGB").quantize(colors=256, method=PILImage.Quantize.FASTOCTREE,
+                                             dither=PILImage.Dither.NONE)
+    buf = io.BytesIO()
+    small.save(buf, format="PNG", compress_level=6)
+    return buf.getvalue()
+
+
+def needs_phone_image(fig) -> bool:
+    """Whether ``fig`` is wider than :data:`PHONE_MAX_WIDTH` inches (a phone would shrink its text
+    below 9 CSS px)."""
+    return float(fig.get_figwidth()) > PHONE_MAX_WIDTH
+
+
+def picture_html(fig) -> str | None:
+    """``fig`` as an HTML ``<picture>``: the figure as drawn, and below :data:`PHONE_BREAKPOINT_PX` the
+    same figure drawn :data:`PHONE_WIDTH` inches wide (:func:`png_bytes`; both palette PNGs, inline);
+    ``None`` for a figure narrow enough for a phone as it is."""
+    if not needs_phone_image(fig):
+        return None
+    wide = base64.b64encode(palette_png(png_bytes(fig))).decode("ascii")
+    phone = base64.b64encode(palette_png(png_bytes(fig, PHONE_WIDTH))).decode("ascii")
+    return (f'<picture class="hb-picture"><source media="(max-width: {PHONE_BREAKPOINT_PX}px)" '
+            f'srcset="data:image/png;base64,{phone}"><img src="data:image/png;base64,{wide}" alt=""></picture>')
+
+
+def install_book_display() -> bool:
+    """In the book's build (:func:`suspension.report.tables.book_outputs`), have IPython show every
+    matplotlib figure also as :func:`picture_html` (``text/html``, which the book prefers to the PNG);
+    elsewhere do nothing. Returns whether it was installed.
+
+    The inline backend resets IPython's figure formatters when it is first loaded: it is loaded here
+    first, and the formatter is set again before every cell."""
+    if not book_outputs():
+        return False
+    from IPython import get_ipython  # the views' extra installs IPython
+
+    ip = get_ipython()
+    if ip is None:
+        return False
+    if "matplotlib_inline" in str(mpl.get_backend()):
+        import matplotlib_inline.backend_inline  # noqa: F401  (configures IPython's formatters now)
+
+    def register(*_args) -> None:
+        ip.display_formatter.formatters["text/html"].for_type(Figure, picture_html)
+
+    register()
+    ip.events.register("pre_run_cell", register)
+    return True
