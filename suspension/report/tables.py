@@ -209,17 +209,19 @@ def frame_table(frame, index: bool = True, **to_string) -> Table:
 
     Parameters
     ----------
-    frame : pandas.DataFrame
-        The table (any index; its columns one level).
+    frame : pandas.DataFrame or pandas.Series
+        The table (any index; its columns one level); a Series is one column.
     index : bool
         Show the index (as the leading columns, which name each row).
     **to_string
         More options of ``DataFrame.to_string`` shared with ``to_html`` (``na_rep``, ``float_format``,
         ``formatters``...).
     """
-    if not hasattr(frame, "to_string") or not hasattr(frame, "to_html"):
-        raise ValueError(f"frame must be a pandas DataFrame, got {type(frame).__name__}")
+    if not hasattr(frame, "to_string") or not (hasattr(frame, "to_html") or hasattr(frame, "to_frame")):
+        raise ValueError(f"frame must be a pandas DataFrame or Series, got {type(frame).__name__}")
     text = frame.to_string(index=index, **to_string)
+    if not hasattr(frame, "to_html"):  # a Series: its values are one column, headed by its name
+        frame = frame.to_frame(name="" if frame.name is None else frame.name)
     parser = _Cells()
     parser.feed(frame.to_html(index=index, sparsify=False, index_names=False, border=0, **to_string))
     levels = frame.index.nlevels if index else 0

@@ -82,3 +82,13 @@ def test_frame_table_keeps_pandas_text_and_formatting():
     assert frame_table(frame.reset_index(), index=False).header == ("class", "v", "a_w (m/s²)")
     with pytest.raises(ValueError, match="frame"):
         frame_table([1, 2])
+
+
+def test_frame_table_takes_a_series_as_one_column():
+    pd = pytest.importorskip("pandas")
+    from suspension.report.tables import frame_table
+
+    s = pd.Series({"a (m)": 1.5, "b": 2.25}, name="value")
+    t = frame_table(s)
+    assert t.text == s.to_string()
+    assert t.header == ("", "value") and t.rows == (("a (m)", "1.50"), ("b", "2.25"))
