@@ -40,7 +40,7 @@ def plot_attitude(ax, samples: dict, reference: dict | None, controller: str) ->
                 label="roll $\\varphi$, passive")
     ax.set_xlabel("time $t$ (s)")
     ax.set_ylabel("angle (deg)")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=8, loc="best")
 
 
 def plot_forces(ax, samples: dict) -> None:
@@ -51,7 +51,7 @@ def plot_forces(ax, samples: dict) -> None:
                 label=f"$F$ {CORNER_LABELS[c]}")
     ax.set_xlabel("time $t$ (s)")
     ax.set_ylabel("actuator force (N)")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=8, loc="best")
 
 
 def numbers_html(m: dict, passive: dict) -> str:

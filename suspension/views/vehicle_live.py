@@ -16,6 +16,8 @@ import io
 import numpy as np
 from PIL import Image as PILImage
 
+from . import style
+
 
 class BlitFigure:
     """A figure with a cached background and animated artists.
@@ -47,6 +49,21 @@ class BlitFigure:
             self.fig.set_layout_engine("none")
         self._bg = canvas.copy_from_bbox(self.fig.bbox)
         self.redraws += 1
+
+    def phone_png(self) -> bytes:
+        """The current state drawn at phone width (:func:`style.png_bytes`: same fonts, a row of panels
+        stacked) as a palette PNG: every artist drawn and the axes laid out for that width; the figure is
+        then laid out again at its own size and its background refreshed."""
+        for a in self.artists:
+            a.set_animated(False)
+        try:
+            if self._layout is not None:
+                self.fig.set_layout_engine(self._layout)
+            return style.palette_png(style.png_bytes(self.fig, style.PHONE_WIDTH))
+        finally:
+            for a in self.artists:
+                a.set_animated(True)
+            self.refresh_background()
 
     def fit(self, ax, y: np.ndarray | list, log: bool = False, margin: float = 1.1, shrink: float = 0.25) -> None:
         """Widen (or tighten) ``ax``'s y-limits if the data ``y`` leave them or fill less than ``shrink`` of them."""

@@ -13,6 +13,7 @@ import ipywidgets as w
 import numpy as np
 import pandas as pd
 
+from ..report.tables import book_outputs
 from ..vehicle.comfort import comfort_reaction
 from ..vehicle.contact import lift_off
 from ..vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, state_space
@@ -52,6 +53,17 @@ def _own(fig):
 def _image(fig) -> w.Image:
     width = int(round(fig.get_figwidth() * style.DPI))
     return w.Image(format="png", layout=w.Layout(width="100%", max_width=f"{width}px", height="auto"))
+
+
+def _with_phone(image: w.Image, blit: BlitFigure) -> w.Widget:
+    """In the book's build, the view's first image with the same state drawn at phone width beside it
+    (the page shows that one on a phone: handbook.css); elsewhere the image alone."""
+    if not book_outputs() or not style.needs_phone_image(blit.fig):
+        return image
+    phone = w.Image(value=blit.phone_png(), format="png", layout=w.Layout(width="100%", height="auto"))
+    image.add_class("hb-wide-only")
+    phone.add_class("hb-phone-only")
+    return w.VBox([image, phone], layout=w.Layout(width="100%"))
 
 
 def _table_html(frame) -> str:
@@ -137,7 +149,7 @@ def requirements_explorer(params: QuarterCar = TABLE_I) -> w.Widget:
         c.observe(draw, names="value")
     draw()
     controls = columns(list(sliders.values()), [*road.values(), kind, window], title=["Quarter car", "Road and run"])
-    root = w.VBox([controls, out, image, table])
+    root = w.VBox([controls, out, _with_phone(image, view.blit), table])
     root.redraw = draw
     return root
 
@@ -195,7 +207,7 @@ def transmissibility_explorer(params: QuarterCar = TABLE_I) -> w.Widget:
         s.observe(draw, names="value")
     draw()
     vals = list(sliders.values())
-    root = w.VBox([columns(vals[:3], vals[3:]), out, image])
+    root = w.VBox([columns(vals[:3], vals[3:]), out, _with_phone(image, view.blit)])
     root.redraw = draw
     return root
 
@@ -297,6 +309,6 @@ def ride_explorer(params: QuarterCar = TABLE_I) -> w.Widget:
     for x in (cls, v, C, b, ms, ks):
         x.observe(draw, names="value")
     draw()
-    root = w.VBox([columns([cls, v, C], [b, ms, ks]), out, image, table])
+    root = w.VBox([columns([cls, v, C], [b, ms, ks]), out, _with_phone(image, view.blit), table])
     root.redraw = draw
     return root
