@@ -5,12 +5,23 @@
 * The site's ``index.html`` is a real page (title, chapters, PDF) that then forwards to the
   introduction, instead of the bare redirect Jupyter Book writes.
 * Search snippets skip code cells, outputs and raw LaTeX (``_static/handbook-search.js``).
+* The chapters' kernels run with ``SUSPENSION_BOOK_OUTPUTS=1``
+  (:data:`suspension.report.tables.BOOK_OUTPUTS`): their tables come also as HTML that a phone shows
+  row by row, and every figure too wide for a phone comes also drawn at phone width, as a
+  ``<picture>`` whose phone source a narrow screen loads. The inline PNGs of those pictures are
+  written out as files of ``_images/`` (a page loads only the one its screen uses).
 """
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import html
+import os
+import re
 from pathlib import Path
+
+from suspension.report.tables import BOOK_OUTPUTS
 
 PDF_NAME = "handbook.pdf"
 
@@ -74,8 +85,41 @@ Python package. The book opens at <a href="{root}.html">the introduction</a> in 
     (out / "index.html").write_text(page, encoding="utf-8")
 
 
+#: an inline PNG of a <picture> (suspension.views.style.picture_html): its attribute and its data
+_INLINE_PNG = re.compile(r'(src|srcset)="data:image/png;base64,([A-Za-z0-9+/=]+)"')
+
+
+def _picture_files(app, exception):
+    """Write each inline PNG of the pages' <picture> elements as a file of ``_images`` (named by its
+    hash, as myst-nb names the figures) and point the page at it."""
+    if exception is not None or app.builder.format != "html":
+        return
+    out = Path(app.outdir)
+    images = out / "_images"
+    images.mkdir(exist_ok=True)
+    for page in out.rglob("*.html"):
+        text = page.read_text(encoding="utf-8")
+        if 'class="hb-picture"' not in text:
+            continue
+        prefix = "../" * (len(page.relative_to(out).parts) - 1)
+
+        def to_file(m, _prefix=prefix):
+            data = base64.b64decode(m.group(2))
+            name = hashlib.sha256(data).hexdigest() + ".png"
+            target = images / name
+            if not target.exists():
+                target.write_bytes(data)
+            return f'{m.group(1)}="{_prefix}_images/{name}"'
+
+        parts = re.split(r'(<picture class="hb-picture">.*?</picture>)', text, flags=re.S)
+        parts = [_INLINE_PNG.sub(to_file, x) if x.startswith('<picture class="hb-picture">') else x for x in parts]
+        page.write_text("".join(parts), encoding="utf-8")
+
+
 def setup(app):
+    os.environ[BOOK_OUTPUTS] = "1"  # inherited by the kernels that execute the chapters
     app.connect("html-page-context", _pdf_button, priority=600)  # after sphinx-book-theme's buttons (500)
     app.connect("html-page-context", _search_script)
     app.connect("build-finished", _index_page, priority=900)
+    app.connect("build-finished", _picture_files, priority=800)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
