@@ -14,7 +14,8 @@ Steps:
 2. Take the article as print wants it (``ASSEMBLE``): no buttons or header links; solutions open, as
    one click shows them on the web; each precomputed explorer as its current image, its settings
    in words and its numbers; each live view as one line saying where it is live (its figure is the
-   explorer's above it); images made ``data:`` or absolute; every heading given an id.
+   explorer's above it); images made ``data:`` or absolute, a vector drawing (SVG) rasterised at twice
+   its size so that it prints as the picture it is; every heading given an id.
 3. Join the pages after a title page (title, authors, version of the package, date) and a table of
    contents by chapter and section, with the print style sheet ``book/static/handbook-print.css``.
 4. Lay the document out at the printed column's width and shrink to fit (CSS ``zoom``) whatever is
@@ -133,8 +134,22 @@ ASSEMBLE = """async ([i, liveNote]) => {
     out.setAttribute('data-hb-print-live', '1');
     out.parentNode.insertBefore(keep, out);
   }
+  // a vector drawing (SVG: the schematics) prints as a picture drawn at twice its size (shown at most
+  // as wide as the column, by the print style sheet), as every other figure
+  const raster = async (img) => {
+    try { await img.decode(); } catch (e) { return null; }
+    const w = img.naturalWidth, h = img.naturalHeight;
+    if (!(w > 0 && h > 0)) return null;
+    const c = document.createElement('canvas'); c.width = 2 * w; c.height = 2 * h;
+    const g = c.getContext('2d'); g.fillStyle = '#fff'; g.fillRect(0, 0, c.width, c.height);
+    g.drawImage(img, 0, 0, c.width, c.height);
+    return c.toDataURL('image/png');
+  };
   for (const img of art.querySelectorAll('img')) {
-    if (!img.closest('[data-hb-print], [data-hb-print-live]')) img.setAttribute('data-hb-src', await toData(img)); }
+    if (img.closest('[data-hb-print], [data-hb-print-live]')) continue;
+    const svg = /\.svg(\?|$)/i.test(img.currentSrc || img.src) ? await raster(img) : null;
+    img.setAttribute('data-hb-src', svg || await toData(img));
+  }
   // headings: ids for the contents and the outline, text without the header links
   const headings = [];
   let j = 0;
@@ -150,7 +165,7 @@ ASSEMBLE = """async ([i, liveNote]) => {
   clone.querySelectorAll('img[data-hb-src]').forEach(e => {
     e.setAttribute('src', e.getAttribute('data-hb-src')); e.removeAttribute('data-hb-src'); e.removeAttribute('loading'); });
   clone.querySelectorAll('.headerlink, button, .copybtn, .prev-next-area, .toggle-details__summary .toggle-hidden, '
-    + 'details.hide-input > summary, script, .hb-meta, .hb-scroll-hint').forEach(e => e.remove());
+    + 'details.hide-input > summary, script, .hb-meta, .hb-scroll-hint, picture > source').forEach(e => e.remove());
   clone.querySelectorAll('.hb-scrolls').forEach(e => e.classList.remove('hb-scrolls'));
   // solutions and other dropdowns: open, as one click opens them on the web
   clone.querySelectorAll('details').forEach(d => d.setAttribute('open', ''));

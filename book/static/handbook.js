@@ -30,9 +30,11 @@
 
 /* 2. On a phone, whatever is wider than the column.
       - Printed outputs and tables of cell outputs: their text is shrunk step by step, down to 9 px,
-        until they fit.
+        until they fit; printed text still wider then wraps its lines (class hb-wrap).
       - Tables of the text (errata, markdown tables) with four columns or more, or wider than the
-        column: each row becomes a card (CSS class hb-reflow, labels from the header row).
+        column, and tables of outputs (pandas) still wider than the column once shrunk: each row
+        becomes a card (CSS class hb-reflow, labels from the header rows). The package's result
+        tables (class hb-table) are cards on a phone by CSS alone.
       - What is still wider (an equation MathJax cannot break, a very wide output) scrolls inside its
         box, and gets the scroll cue: the class hb-scrolls (edge shadows, handbook.css) and a one-line
         hint below it.
@@ -47,14 +49,22 @@
     e.style.fontSize = "";
     let size = parseFloat(getComputedStyle(e).fontSize);
     const box = column(e);
+    e.classList.remove("hb-wrap");
     while (box > 0 && e.scrollWidth > box + 1 && size > MIN_PX) {
       size = Math.max(MIN_PX, size - 0.5);
       e.style.fontSize = size + "px";
     }
+    // printed text still wider at 9 px (lines of prose, not a table): its lines wrap
+    if (e.tagName === "PRE" && box > 0 && e.scrollWidth > box + 1) e.classList.add("hb-wrap");
   }
 
   function reflow(t) {
-    const head = t.tHead ? [...t.tHead.rows[0].cells].map((c) => c.innerText.trim()) : [];
+    // a column's label: its first non-empty header cell (pandas puts the index names on a second row)
+    const rows = t.tHead ? [...t.tHead.rows] : [];
+    const head = rows.length ? [...rows[0].cells].map((c, k) => {
+      for (const r of rows) { const x = r.cells[k] && r.cells[k].innerText.trim(); if (x) return x; }
+      return "";
+    }) : [];
     if (!head.length) return false;
     for (const row of t.tBodies[0] ? t.tBodies[0].rows : []) {
       [...row.cells].forEach((c, k) => { if (head[k]) c.setAttribute("data-label", head[k]); });
@@ -91,17 +101,24 @@
     art.querySelectorAll(".cell_output pre, .cell_output table").forEach((e) => {
       if (e.closest(".hb-explorer .hb-numbers")) return;
       if (phone) fitText(e);
-      else if (e.dataset.hbFit !== undefined) e.style.fontSize = "";
+      else if (e.dataset.hbFit !== undefined) { e.style.fontSize = ""; e.classList.remove("hb-wrap"); }
     });
     art.querySelectorAll("table").forEach((t) => {
-      if (t.closest(".cell_output")) return;
+      if (t.classList.contains("hb-table") || t.closest(".hb-explorer .hb-numbers")) return;  // reflowed by CSS
       const cols = t.rows.length ? t.rows[0].cells.length : 0;
-      if (phone && (cols >= 4 || t.scrollWidth > column(t) + 1)) reflow(t);
+      // a table of the text with four columns or more; a table of an output (pandas) still too wide
+      const wide = t.scrollWidth > column(t) + 1 || t.getBoundingClientRect().width > column(t) + 1;
+      if (phone && (t.closest(".cell_output") ? wide : (cols >= 4 || wide))) reflow(t);
     });
     art.querySelectorAll('mjx-container[display="true"], .cell_output pre, .cell_output table, table').forEach((e) => {
       if (e.offsetParent === null) return;
       const box = scroller(e);
       cue(box, box.scrollWidth > box.clientWidth + 1);
+    });
+    // a vector drawing kept at its size on a phone (handbook.css) scrolls in its figure
+    art.querySelectorAll('img[src$=".svg"]').forEach((img) => {
+      const box = img.parentElement;
+      if (box && img.offsetParent !== null) cue(box, phone && box.scrollWidth > box.clientWidth + 1);
     });
   }
 

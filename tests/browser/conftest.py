@@ -133,38 +133,32 @@ def voila_url(tmp_path_factory):
 
 
 KNOWN_DEFECTS = {
-    # Issue 24 (the book on a phone) is not finished for these pages: each still has wide outputs or tables
-    # that scroll at 390 px (chapters 1, 2, 5, 9: 9, 6, 5 and 3 outputs; 6, 7, 8: tables run off the page),
-    # chapter 6 still shows raw glue calls, and the API pages' signatures widen the page to 447 px.
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/01-requirements.html-phone]":
-        "9 outputs of chapter 1 scroll sideways at 390 px",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/02-magnetic-design.html-phone]":
-        "6 outputs of chapter 2 scroll sideways at 390 px",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/05-comfort.html-phone]":
-        "5 outputs of chapter 5 scroll sideways at 390 px",
+    # Chapter 6 (issue 24, owned with the chapter's other changes): its printed tables still scroll at
+    # 390 px (they become cards when its cells show them with suspension.report.tables.frame_table) and
+    # it still shows raw glue calls.
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/06-cooling.html-wide]":
         "chapter 6 shows 15 raw glue calls",
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/06-cooling.html-phone]":
         "chapter 6 shows raw glue calls and a table wider than 390 px",
+    # Issue 24, figures on a phone: the phone image (4 in wide, same fonts) of a figure whose legend is laid out
+    # in several columns, or whose title is long, stays as wide as that text (650-875 px), so its text is
+    # shrunk below 9 px again; chapter 1's live views were built before they had a phone image.
+    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/01-requirements.html-phone]":
+        "10 figures of chapter 1 show text below 9 px at 390 px (min 6.5 px: wide legends and titles, live views)",
+    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/02-magnetic-design.html-phone]":
+        "one explorer image of chapter 2 shows text at 8.2 px at 390 px",
+    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/04-experiments.html-phone]":
+        "3 figures of chapter 4 show text below 9 px at 390 px (min 6.1 px: wide legends and titles)",
+    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/05-comfort.html-phone]":
+        "3 figures of chapter 5 show text below 9 px at 390 px (min 5.7 px: wide legends and titles)",
+    # the explorers' number tables (suspension.views.static, .hb-numbers) are not yet cards on a phone
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/07-control.html-phone]":
-        "a chapter 7 table runs off a 390 px phone",
+        "the control explorer's table of numbers runs off a 390 px phone",
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/08-corner.html-phone]":
-        "two chapter 8 tables run off a 390 px phone",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/09-whole-car.html-phone]":
-        "3 outputs of chapter 9 scroll sideways at 390 px",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[book/api.html-phone]":
-        "the API pages' signatures widen the page to 447 px at 390 px",
-    "test_site.py::test_page_renders_offline[book/api.html-phone]":
-        "the API pages' signatures widen the page to 447 px at 390 px",
-    "test_site.py::test_numbering_by_chapter[notebooks/08-corner.html]":
-        "chapter 8 has no numbered figure or equation yet",
-    "test_site.py::test_numbering_by_chapter[notebooks/09-whole-car.html]":
-        "chapter 9 has no numbered figure or equation yet",
+        "the corner explorer's two tables of numbers run off a 390 px phone",
     "test_app.py::test_four_students_at_once_then_tabs_closed":
         "with four students opening chapters at once (pool of one pre-heated kernel per chapter), one page had no "
         "usable slider after 120 s",
-    "test_print.py::test_pdf_holds_every_image_the_pages_show":
-        "the PDF prints 66 of the 68 images the pages show",
 }
 """Checks that fail today for a stated, open defect: each runs and is reported as xfail with its reason (an
 unexpected pass is reported too), so that it is seen until fixed; remove an entry when its page is fixed."""

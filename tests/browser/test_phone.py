@@ -78,7 +78,7 @@ def _phone(chromium, site_url, path, width="phone"):
 @pytest.mark.parametrize("width", list(WIDTHS))
 @pytest.mark.parametrize("path", READ)
 def test_page_reads_whole_at_390_and_1400_px(chromium, site_url, path, width):
-    """One load per page and width: no equation clipped; on the phone, figures legible (_figures_legible),
+    """One load per page and width: no equation clipped; on the phone, figures legible without a tap (_figures_legible),
     outputs and tables that fit (one at most scrolls, with the cue) and no sideways scroll of the page;
     at 1400 px, no machinery."""
     page = _phone(chromium, site_url, path, width)
@@ -109,28 +109,17 @@ MIN_TEXT_PX = 9.0
 
 def _figures_legible(pg, path):
     """Each figure's smallest handbook font (the tick and legend sizes of style.RC) measures at least
-    9 CSS px as the phone shows it: in the column, or, where the column shrinks it below that, in the
-    full-size view that a tap opens (handbook.js)."""
+    9 CSS px as the phone shows it in the column, without a tap: its shown width over its natural width
+    (the phone image that the book's <picture> or explorer serves below 600 px, drawn
+    style.PHONE_WIDTH inches wide with the same fonts) times the font's natural size."""
     min_pt = min(style.RC["xtick.labelsize"], style.RC["legend.fontsize"])
     figs = pg.evaluate(FIGURE_SCALE_JS, min_pt)
     assert figs, f"{path}: no figure found"
-    imgs = pg.locator("article .cell_output img, article figure img")
-    for k, f in enumerate(figs):
-        if f["px"] >= MIN_TEXT_PX:
-            continue
-        img = imgs.nth(f["k"])
-        assert "hb-zoomable" in (img.get_attribute("class") or ""), f"{path}: figure {f} is small and not zoomable"
-        if k < 2:  # open the full-size view of the first ones
-            img.scroll_into_view_if_needed()
-            img.click()
-            big = pg.locator(".hb-zoom img")
-            big.wait_for(timeout=5000)
-            px = min_pt / 72 * style.DPI * big.evaluate("e => e.getBoundingClientRect().width / e.naturalWidth")
-            assert px >= MIN_TEXT_PX, f"{path}: the full-size view shows figure text at {px:.1f} px"
-            SHOTS.mkdir(parents=True, exist_ok=True)
-            pg.screenshot(path=str(SHOTS / f"zoom-{path.replace('/', '_').removesuffix('.html')}-{k}.png"))
-            pg.locator(".hb-zoom-close").click()
-            assert pg.locator(".hb-zoom").count() == 0
+    small = [f for f in figs if f["px"] < MIN_TEXT_PX]
+    assert small == [], f"{path}: figure text below {MIN_TEXT_PX} px at 390 px: {small}"
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / f"figure-px-{path.replace('/', '_').removesuffix('.html')}.txt").write_text(
+        "\n".join(f"{f['px']:.1f} px  shown {f['shown']:.0f} / natural {f['natural']} px  {f['src']}" for f in figs))
 
 
 def test_equations_fit_a_320_px_phone(chromium, site_url):

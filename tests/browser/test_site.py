@@ -95,7 +95,8 @@ def test_page_weight_within_budget(path):
     """Each chapter page, with everything it loads from the site's own folder, stays under 8 MB."""
     html = (SITE / path).read_text(encoding="utf-8")
     size = len(html.encode())
-    for src in set(re.findall(r'<img[^>]+src="([^"]+)"', html)):
+    # every image the page can load: each <img>, and the phone image of each <picture> (both counted)
+    for src in set(re.findall(r'<img[^>]+src="([^"]+)"', html)) | set(re.findall(r'<source[^>]+srcset="([^"]+)"', html)):
         f = (SITE / path).parent / src.split("?")[0]
         if f.is_file():
             size += f.stat().st_size
