@@ -2,7 +2,7 @@
 
 * the per-design path, :func:`suspension.machine.design.evaluate`, on a few hundred random designs spread over
   the three topologies × three coolings;
-* :func:`suspension.machine.design_batch.evaluate_many` on 10 000 and 100 000 random designs spread the same
+* :func:`suspension.machine.design.batch.evaluate_many` on 10 000 and 100 000 random designs spread the same
   way, with one and with two worker threads;
 * their ratio (evaluations per second of the batch over the per-design path, measured in this run);
 * the analytic stage of a study of chapter 6's size: pymoo's NSGA-II with the population evaluated as one batch
@@ -25,7 +25,7 @@ import time
 import numpy as np
 
 from suspension.machine import design as dz
-from suspension.machine.design_batch import evaluate_many
+from suspension.machine.design.batch import evaluate_many
 from suspension.machine.design_topology import TOPOLOGIES
 from suspension.machine.thermal import COOLINGS
 

@@ -1,4 +1,4 @@
-"""The batched analytic stage (:mod:`suspension.machine.design_batch`, :mod:`suspension.machine.thermal_batch`).
+"""The batched analytic stage (:mod:`suspension.machine.design.batch`, :mod:`suspension.machine.thermal.batch`).
 
 Specifications: on random designs within the bounds (fixed seed) and on the stored study's fronts, every field of
 ``evaluate_many`` equals the per-design ``evaluate``; the two differ only where an iterate of the thermal fixed
@@ -18,9 +18,10 @@ import pytest
 
 from suspension.machine import design as dz
 from suspension.machine import thermal as th
-from suspension.machine.design_batch import DesignBatch, evaluate_many, search_designs, to_design
+from suspension.machine.design.batch import DesignBatch, evaluate_many, to_design
+from suspension.machine.design.search import search_designs
 from suspension.machine.sizing import COPPER_TEMPERATURE_COEFFICIENT, prototype
-from suspension.machine.thermal_batch import BatchGeometry, steady_state_many
+from suspension.machine.thermal.batch import BatchGeometry, steady_state_many
 
 COOLINGS = ("natural", "forced-air", "water")
 TOPOLOGIES = ("axial", "radial", "halbach")
@@ -93,6 +94,39 @@ def test_batch_equals_per_design(topology, cooling):
     assert np.all(np.isinf(batch.winding_temperature[batch.runaway]))
     assert np.all(batch.constraints[batch.runaway][:, dz.THERMAL_CONSTRAINTS] > 0)
     assert not np.any(batch.feasible[batch.runaway])
+
+
+STATED = {
+    "water": th.Cooling("water", contact_gap=2e-5, coolant_flow=2e-5, cooler_mass_per_kw=4.0),
+    "natural": th.Cooling("natural", correlation="laminar", emissivity=0.5),
+    "forced-air": th.Cooling("forced-air", correlation="laminar", emissivity=0.2),
+}
+"""Coolings with the stated, non-ideal parameters: a jacket contact gap, a coolant that warms, a charged cooler
+mass; the laminar correlation and lower emissivities."""
+
+
+@pytest.mark.parametrize("kind", tuple(STATED))
+def test_batch_honours_the_stated_cooling_parameters(kind):
+    """With non-default cooling parameters the batch equals the per-design path on the stored front's designs, and
+    each parameter moves the result the way its physics does (a gap, a warming coolant and a laminar layer make
+    the winding hotter; a charged cooler makes the actuator heavier)."""
+    cool = STATED[kind]
+    X = _study_vectors("axial", kind)[:6]
+    if not len(X):
+        X = _designs("axial", kind, 6)[:6]
+    batch = evaluate_many("axial", cool, X)
+    ideal = evaluate_many("axial", kind, X)
+    for i, x in enumerate(X):
+        d = dz.evaluate("axial", cool, x)
+        if batch.out_of_range[i] or d.runaway:
+            continue
+        for name in ("winding_temperature", "hot_spot", "magnet_temperature", "copper_loss", "total_mass"):
+            assert getattr(batch, name)[i] == pytest.approx(getattr(d, name), rel=1e-9), (i, name)
+    ok = ~batch.runaway & ~ideal.runaway
+    assert ok.any()
+    assert np.all(batch.winding_temperature[ok] > ideal.winding_temperature[ok])
+    if kind == "water":
+        assert np.all(batch.total_mass[ok] > ideal.total_mass[ok])
 
 
 def test_runaway_artefacts_are_counted_and_settle():

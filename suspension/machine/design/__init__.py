@@ -13,6 +13,9 @@ length) with three coolings (natural convection, forced air, a water jacket) and
   winding and magnet temperatures; the constraints are the envelope, the insulation class (mean winding
   temperature by resistance within the IEC 60034-1 rise of the class, hot spot ≤ class), the magnet grade's
   maximum temperature and the steel flux densities;
+* :mod:`.batch` — the same evaluation over arrays of designs (:func:`evaluate_many`), the analytic stage of the
+  optimiser and the search; :func:`to_design` reports one row through :func:`evaluate`;
+* :mod:`.search` — :func:`search_designs`: a Latin hypercube and a batched pattern search to the constraint boundary;
 * :mod:`.optimise` — pymoo's NSGA-II (blank2020) for the Pareto front of total mass against copper loss, with
   a fixed seed (deterministic); the minimum-mass design is the front's lightest feasible member;
 * :mod:`.verify` — the lightest front designs per cooling re-solved by the nonlinear axisymmetric FEA at their
@@ -26,6 +29,7 @@ length) with three coolings (natural convection, forced air, a water jacket) and
 ``python -m suspension design [--json]`` prints the table (:mod:`suspension.report.design`).
 """
 
+from .batch import DesignBatch, evaluate_many, to_design
 from .evaluate import evaluate, magnetics, prototype_design, reevaluate, thermal_geometry
 from .optimise import Front, optimise
 from .parameters import (
@@ -53,6 +57,7 @@ from .parameters import (
     binding_thermal_limit,
 )
 from .rating import FeaRating, continuous_rating, fea_thermal_rating, prototype_rated
+from .search import Search, pattern_search, search_designs
 from .study import (
     FULL,
     LIGHT,
@@ -75,6 +80,7 @@ __all__ = [
     "FEA_TOLERANCE", "FILL_FACTOR", "FORCE", "INSULATION", "LINER", "MAGNET", "MAX_DIAMETER", "MAX_LENGTH",
     "PEAK_SPEED", "STEEL_LIMIT", "STROKE", "THERMAL_CONSTRAINTS", "THERMAL_LIMITS", "Design",
     "binding_thermal_limit",
+    "DesignBatch", "evaluate_many", "to_design", "Search", "pattern_search", "search_designs",
     "evaluate", "magnetics", "prototype_design", "reevaluate", "thermal_geometry",
     "Front", "optimise",
     "DEMAG_QUANTILE", "demag_field", "demag_margin", "fea_force", "pitch_solution", "verify", "verify_one",

@@ -30,9 +30,11 @@ updated, after condensing the mass-less face nodes; :func:`time_constants` are t
 that system.
 
 One module per job: :mod:`.network` (geometry, cooling, surface coefficients, assembly, losses), :mod:`.steady`
-(the steady state) and :mod:`.transient` (time constants and transients); every public name is re-exported here.
+(the steady state), :mod:`.transient` (time constants and transients) and :mod:`.batch` (the steady state of
+arrays of designs, :func:`steady_state_many`); every public name is re-exported here.
 """
 
+from .batch import BatchGeometry, BatchState, steady_state_many
 from .network import (
     COOLANT_RISE,
     COOLING_PRESETS,
@@ -56,6 +58,6 @@ __all__ = [
     "COOLANT_RISE", "COOLING_PRESETS", "COOLINGS", "IRON_LOSS_REFERENCE", "PARTS", "Cooling", "ThermalGeometry",
     "copper_loss_at", "geometry_from_design", "iron_loss_bound", "shell_resistances", "solve_network",
     "surface_coefficients", "with_cooling",
-    "ThermalRunaway", "ThermalState", "steady_state",
+    "ThermalRunaway", "ThermalState", "steady_state", "BatchGeometry", "BatchState", "steady_state_many",
     "MAX_TRANSIENT_STEPS", "Transient", "time_constants", "transient",
 ]

@@ -1,7 +1,7 @@
 """The actuator's steady thermal network over arrays of designs (SI units; temperatures in °C).
 
 The same network as :func:`suspension.machine.thermal.steady_state` (half model, T-equivalent shells of
-Mellor, Roberts and Turner 1991, end caps, surface coefficients of :mod:`.thermal_materials`), assembled for
+Mellor, Roberts and Turner 1991, end caps, surface coefficients of :mod:`~suspension.machine.thermal_materials`), assembled for
 ``N`` designs at once as stacked conductance matrices ``G`` (``N × n × n``) and solved with NumPy's batched
 ``np.linalg.solve``.
 
@@ -33,10 +33,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import choice, finite, non_negative
-from . import thermal_materials as mat
-from .sizing import COPPER_TEMPERATURE_COEFFICIENT
-from .thermal import COOLANT_RISE, COOLING_PRESETS, COOLINGS, Cooling, ThermalGeometry, with_cooling
+from ..._validate import choice, finite, non_negative
+from .. import thermal_materials as mat
+from ..sizing import COPPER_TEMPERATURE_COEFFICIENT
+from .network import COOLANT_RISE, COOLING_PRESETS, COOLINGS, Cooling, ThermalGeometry, with_cooling
 
 LIMIT = 400.0
 """Highest winding temperature of a steady state, °C (the per-design network's range, below the air table's 427 °C)."""
@@ -189,8 +189,9 @@ class _Net:
         return G
 
 
-def _network(g: BatchGeometry, solid_mover: bool):
-    """The network without its two surface conductances, and the nodes of interest."""
+def _network(g: BatchGeometry, solid_mover: bool, contact_gap: float = 0.0):
+    """The network without its two surface conductances, and the nodes of interest (``contact_gap``, m: the
+    armature–housing contact as an equivalent still-air gap, 0 for a shrink fit)."""
     net = _Net()
     hl, hm = g.active_length / 2, g.mover_length / 2
     kw = mat.winding_conductivity(g.fill_factor, mat.COPPER.k, mat.RESIN.k)
@@ -207,7 +208,10 @@ def _network(g: BatchGeometry, solid_mover: bool):
     if g.housing_thickness > 0:
         al = mat.ALUMINIUM.k
         hous = net.element(g.armature_radius, g.outer_radius, al, al, hl, False)
-        net.edges.append((arm["outer"], hous["inner"], np.full(hl.shape, 1e6)))   # shrink fit: 1e6 W/K
+        # the armature-jacket contact: a still-air gap 2π r_3 ℓ k_air/δ, or (δ = 0) shrink-fitted, 1e6 W/K
+        contact = 2 * math.pi * g.armature_radius * hl * _K_AIR / contact_gap if contact_gap > 0 else \
+            np.full(hl.shape, 1e6)
+        net.edges.append((arm["outer"], hous["inner"], contact))
         parts.append(hous)
         outer = hous["outer"]
     cap = net.node()
@@ -241,12 +245,16 @@ def _air(film):
     return tuple(np.interp(tk, _AIR[0], col) for col in _AIR[1:])
 
 
-def natural_convection(surface, ambient: float, diameter, length, orientation: str = "vertical"):
+def natural_convection(surface, ambient: float, diameter, length, orientation: str = "vertical",
+                       correlation: str = "all-range"):
     """Churchill–Chu natural convection on the side, W/(m² K) (incropera2007 eqs. 9.26 vertical, 9.34 horizontal).
 
     ``Nu = {c + 0.387 Ra^(1/6)/[1 + (p/Pr)^(9/16)]^(8/27)}²`` with ``(c, p) = (0.825, 0.492)`` on the height
     ``length`` (vertical axis) or ``(0.60, 0.559)`` on ``diameter`` (horizontal); air at the film temperature,
     ``β = 1/T_film``, ``Ra = g β ΔT s³/(ν α)`` with ``α = ν/Pr`` and ``ΔT ≥ 1 mK``. Temperatures in °C, lengths m.
+    ``correlation="laminar"``: below :data:`~suspension.machine.thermal_materials.LAMINAR_RAYLEIGH` the laminar
+    forms ``Nu = c' + q Ra^(1/4)/[1 + (p/Pr)^(9/16)]^(4/9)``, ``(c', q) = (0.68, 0.670)`` vertical (eq. 9.27) or
+    ``(0.36, 0.518)`` horizontal (as :func:`~suspension.machine.thermal_materials.natural_convection`).
     """
     film = 0.5 * (surface + ambient)
     k, nu, pr = _air(film)
@@ -256,6 +264,10 @@ def natural_convection(surface, ambient: float, diameter, length, orientation: s
     ra = mat.G * dT * scale ** 3 / ((film + 273.15) * nu * alpha)
     c, p = (0.60, 0.559) if orientation == "horizontal" else (0.825, 0.492)
     nusselt = (c + 0.387 * ra ** (1 / 6) / (1 + (p / pr) ** (9 / 16)) ** (8 / 27)) ** 2
+    if correlation == "laminar":
+        c_l, q_l = (0.36, 0.518) if orientation == "horizontal" else (0.68, 0.670)
+        laminar = c_l + q_l * ra ** 0.25 / (1 + (p / pr) ** (9 / 16)) ** (4 / 9)
+        nusselt = np.where(ra <= mat.LAMINAR_RAYLEIGH, laminar, nusselt)
     return nusselt * k / scale
 
 
@@ -305,9 +317,9 @@ def _conductances(sf: dict, cooling: Cooling, surface, cap_surface, ambient: flo
     if cooling.kind == "forced-air":
         side = cap = cross_flow(cooling.air_speed, 0.5 * (surface + ambient), D)
     elif cooling.kind == "natural":
-        side, cap = natural_convection(both, ambient, D, Lf, cooling.orientation)
+        side, cap = natural_convection(both, ambient, D, Lf, cooling.orientation, cooling.correlation)
     else:
-        cap = natural_convection(cap_surface, ambient, D, Lf, cooling.orientation)
+        cap = natural_convection(cap_surface, ambient, D, Lf, cooling.orientation, cooling.correlation)
     sink = ambient
     if cooling.kind == "water":
         sink = ambient + COOLANT_RISE if cooling.coolant_temperature is None else cooling.coolant_temperature
@@ -382,7 +394,12 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
     if cooling.kind == "water" and geometry.housing_thickness < cooling.jacket_thickness:
         raise ValueError("geometry.housing_thickness must hold the water jacket (cooling.jacket_thickness)")
 
-    net, nodes, ports, _ = _network(geometry, bool(np.all(geometry.rod_radius == 0)))
+    water = cooling.kind == "water"
+    net, nodes, ports, _ = _network(geometry, bool(np.all(geometry.rod_radius == 0)),
+                                    cooling.contact_gap if water else 0.0)
+    # a given coolant flow warms along the channel: the side sees inlet + Q/(2 ρ c_p V̇), Q the heat it carries
+    flow = water and cooling.coolant_flow is not None
+    warming = 1.0 / (mat.WATER_DENSITY * mat.WATER_HEAT * cooling.coolant_flow) if flow else 0.0
     # interior nodes first, the two ports (outer surface, cap) last
     order = np.concatenate([np.setdiff1d(np.arange(net.n), ports), ports])
     position = np.argsort(order)
@@ -414,7 +431,7 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
     loc = {"S00": S[:, 0, 0], "S01": S[:, 0, 1], "S10": S[:, 1, 0], "S11": S[:, 1, 1], "r0": r[:, 0],
            "r1": r[:, 1], "cw": c0[:, 0], "D0": D[:, 0, 0], "D1": D[:, 0, 1], "sink": sink_n, "ts": ts, "tc": tc,
            "gs": gs, "gc": gc, "was_ok": np.zeros(n_designs, bool), "crossings": np.zeros(n_designs, int),
-           **sf}
+           "inlet": sink_n.copy(), "heat": np.zeros(n_designs), **sf}
     loc = {k: np.ascontiguousarray(v) for k, v in loc.items()}
     for it in range(1, int(max_iter) + 1):
         if idx.size == 0:
@@ -435,20 +452,29 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
         done = (np.abs(ts_new - cur["ts"]) < tol) & (np.abs(tc_new - cur["tc"]) < tol)
         cur["ts"] = 0.5 * (cur["ts"] + ts_new)
         cur["tc"] = 0.5 * (cur["tc"] + tc_new)
+        if flow:
+            # as the per-design path: the heat to the coolant, damped, converged to tol relative
+            q = np.where(ok, 2 * cur["gs"] * (t0 - cur["sink"]), cur["heat"])
+            done &= np.abs(q - cur["heat"]) < tol * np.maximum(np.abs(q), 1.0)
+            cur["heat"] = 0.5 * (cur["heat"] + q)
         iterations[idx] = it
         converged[idx[done]] = True
         # a fixed point that keeps crossing into the region without a solution below the limit has none there
         stop = done | (cur["crossings"] >= 2)
         if stop.any():
             ts[idx[stop]], tc[idx[stop]] = cur["ts"][stop], cur["tc"][stop]
+            sink_n[idx[stop]] = cur["sink"][stop]
             gs[idx[stop]], gc[idx[stop]] = cur["gs"][stop], cur["gc"][stop]
             go = ~stop
             idx = idx[go]
             loc = {k: x[go] for k, x in cur.items()}
         if idx.size:
             loc["gs"], loc["gc"], _ = _conductances(loc, cooling, loc["ts"], loc["tc"], Ta)
+            if flow:
+                loc["sink"] = loc["inlet"] + 0.5 * np.maximum(loc["heat"], 0.0) * warming
     if idx.size:                                       # max_iter reached: the last coefficients
         ts[idx], tc[idx], gs[idx], gc[idx] = loc["ts"], loc["tc"], loc["gs"], loc["gc"]
+        sink_n[idx] = loc["sink"]
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         m00, m11 = S[:, 0, 0] + gs, S[:, 1, 1] + gc
         R0, R1 = r[:, 0] + gs * sink_n, r[:, 1] + gc * Ta

@@ -2,14 +2,14 @@
 
 :func:`evaluate_many` computes for ``N`` design vectors at once what
 :func:`suspension.machine.design.evaluate` computes for one: the geometry, the field of the topology
-(closed form for the axial mover, the Bessel-harmonic solution of :mod:`.design_topology` for the rings), the
+(closed form for the axial mover, the Bessel-harmonic solution of :mod:`~suspension.machine.design_topology` for the rings), the
 armature wall, coil count, masses, ampere-turns, copper and iron losses, the thermal network's steady state
-(:mod:`.thermal_batch`) at the magnet's remanence at its temperature (two passes, as the per-design path)
+(:mod:`suspension.machine.thermal.batch`) at the magnet's remanence at its temperature (two passes, as the per-design path)
 and the seven constraints of :data:`~suspension.machine.design.CONSTRAINT_NAMES`.
 
 The batch path *finds*, the per-design path *reports*: :func:`to_design` re-evaluates one row with
 :func:`~suspension.machine.design.evaluate`. Where the two differ it is in the runaway decision only: the
-batch decides it on the converged fixed point (see :mod:`.thermal_batch`), and a runaway design carries
+batch decides it on the converged fixed point (see :mod:`suspension.machine.thermal.batch`), and a runaway design carries
 infinite temperatures and copper loss (its thermal constraints are violated), never a sentinel value.
 """
 
@@ -23,14 +23,19 @@ from typing import Any
 import numpy as np
 from scipy.special import i0e, i1e, k0e, k1e
 
-from .._validate import choice, finite, non_negative, positive
-from . import thermal_materials as mat
-from .design import (
+from ..._validate import choice, finite, non_negative, positive
+from .. import thermal_materials as mat
+from ..design_topology import COIL_FACTOR, HARMONICS, TOPOLOGIES, magnetisation_harmonics
+from ..magnets import MU0, grade
+from ..sizing import COPPER_DENSITY, COPPER_RESISTIVITY_20C, LAMINATION_DENSITY, STEEL_DENSITY
+from ..thermal import COOLINGS, IRON_LOSS_REFERENCE, Cooling
+from ..thermal.batch import BatchGeometry, steady_state_many
+from .evaluate import evaluate
+from .parameters import (
     AMBIENT,
     ARMATURE_FLUX_DENSITY,
     BOUNDS,
     CLEARANCE,
-    CONSTRAINT_NAMES,
     END_LENGTH,
     FILL_FACTOR,
     FORCE,
@@ -43,13 +48,7 @@ from .design import (
     STEEL_LIMIT,
     STROKE,
     Design,
-    evaluate,
 )
-from .design_topology import COIL_FACTOR, HARMONICS, TOPOLOGIES, magnetisation_harmonics
-from .magnets import MU0, grade
-from .sizing import COPPER_DENSITY, COPPER_RESISTIVITY_20C, LAMINATION_DENSITY, STEEL_DENSITY
-from .thermal import COOLINGS, IRON_LOSS_REFERENCE, Cooling
-from .thermal_batch import BatchGeometry, steady_state_many
 
 CHUNK = 4096
 """Designs evaluated together (bounds the memory of the stacked conductance matrices)."""
@@ -57,7 +56,7 @@ AXIAL_RECOIL = 1.05
 """Recoil permeability of the axial mover's magnetic circuit (the default of
 :func:`~suspension.machine.design_topology.axial_magnetics`, which the per-design path uses)."""
 _RING_POINTS, _WINDING_POINTS = 24, 12
-"""Gauss–Legendre points over the magnet ring and over the winding build (as :mod:`.design_topology`)."""
+"""Gauss–Legendre points over the magnet ring and over the winding build (as :mod:`~suspension.machine.design_topology`)."""
 _GAUSS_RING = np.polynomial.legendre.leggauss(_RING_POINTS)
 _GAUSS_WINDING = np.polynomial.legendre.leggauss(_WINDING_POINTS)
 _Z_POINTS = 121
@@ -305,12 +304,6 @@ def _mover_conduction(topology: str, geo: dict):
     return full, full
 
 
-def _winding_mean_limit(class_limit: float) -> float:
-    """Largest mean winding temperature by resistance, °C: the class's hot-spot limit less the hot-spot allowance
-    (IEC 60034-1, :data:`~suspension.machine.thermal_materials.HOT_SPOT_ALLOWANCE`), the per-design path's rule."""
-    return class_limit - mat.HOT_SPOT_ALLOWANCE
-
-
 def _cooling(cooling: str | Cooling) -> Cooling:
     if isinstance(cooling, Cooling):
         return cooling
@@ -460,6 +453,11 @@ def _evaluate_chunk(topology, cool, X, force, ambient, m, insulation, limit, for
         alive = i[~st.runaway]               # a runaway design keeps this pass's sizing, as the per-design path
         if alive.size == 0:
             break
+    if cool.kind == "water" and cool.cooler_mass_per_kw > 0:
+        # the pump and radiator that reject the loss (a runaway design's loss is infinite: charged nothing, as the
+        # per-design path, since its thermal constraints already reject it)
+        rejected = np.where(flags["runaway"], 0.0, out["copper_loss"] + out["iron_loss"])
+        out["fixed_mass"] = out["fixed_mass"] + cool.cooler_mass_per_kw * rejected / 1000
     r3 = out["armature_radius"]
     od = 2 * (r3 + housing)
     length = out.pop("active_length") + 2 * END_LENGTH
@@ -471,7 +469,7 @@ def _evaluate_chunk(topology, cool, X, force, ambient, m, insulation, limit, for
         g_geo = (0.002 - ri) / 0.002
     else:
         g_geo = np.full(n_designs, -1.0)
-    G = np.stack([od / MAX_DIAMETER - 1, length / MAX_LENGTH - 1, (tw - _winding_mean_limit(limit)) / 100,
+    G = np.stack([od / MAX_DIAMETER - 1, length / MAX_LENGTH - 1, (tw - mat.winding_limit(insulation)) / 100,
                   (ths - limit) / 100, (tm - m.max_temperature) / 100, out["steel_flux_density"] / STEEL_LIMIT - 1,
                   g_geo], axis=1)
     return DesignBatch(topology=topology, cooling=cool.kind, x=X, poles=geo["poles"], coils=coils,
@@ -492,86 +490,3 @@ def to_design(batch: DesignBatch, i: int) -> Design:
     return evaluate(batch.topology, batch.cooling_model, batch.x[int(i)], force=batch.force, ambient=batch.ambient,
                     magnet=batch.magnet, insulation=batch.insulation, force_scale=batch.force_scale,
                     speed=batch.speed)
-
-
-@dataclass(frozen=True)
-class Search:
-    """A design found by :func:`search_designs`: its vector ``x``, the batch of one that evaluates it (``design``),
-    the binding constraint (of :data:`~suspension.machine.design.CONSTRAINT_NAMES`) and its value ``margin``
-    (≤ 0), the sampled start ``start`` (kg: ``start_mass``), the final relative step of the local search and the
-    number of evaluations."""
-
-    x: np.ndarray
-    design: DesignBatch
-    binding: str
-    margin: float
-    start: np.ndarray
-    start_mass: float
-    step: float
-    evaluations: int
-
-    @property
-    def total_mass(self) -> float:
-        return float(self.design.total_mass[0])
-
-
-def search_designs(topology: str, cooling: str | Cooling, n: int = 4096, seed: int = 16, refine: bool = True,
-                   starts: int = 4, min_step: float = 1e-6, **kwargs) -> Search:
-    """The lightest feasible design by sampling the bounds, then refined to its constraint boundary.
-
-    ``n`` design vectors of a Latin hypercube (``scipy.stats.qmc``, ``seed``) over
-    :data:`~suspension.machine.design.BOUNDS` are evaluated at once; the ``starts`` lightest feasible ones each
-    start a pattern search, all in the same batches: each round evaluates, around every start still moving, the
-    compass points ``x ± s σ_j e_j`` (``σ_j`` the bound's span; ``s``, ``s/2``, ``s/4``, ``s/8``), one pole more and
-    less, and 64 random directions at radius ``s``; a start moves to its lightest feasible lighter candidate, else
-    its ``s`` halves, down to ``min_step``. At the end every lighter neighbour at the last step violates a
-    constraint: the design lies on its constraint boundary. The lightest refined start is returned.
-    ``kwargs`` go to :func:`evaluate_many` (force, ambient, magnet, …). Deterministic for a ``seed``.
-    """
-    from scipy.stats import qmc
-
-    choice("topology", topology, TOPOLOGIES)
-    n = int(positive("n", n))
-    if n > 1_000_000:
-        raise ValueError(f"n must be at most 1 000 000, got {n}")
-    starts = int(positive("starts", starts))
-    min_step = positive("min_step", min_step)
-    lo, hi = (np.array(b, dtype=float) for b in BOUNDS[topology])
-    X = np.clip(qmc.scale(qmc.LatinHypercube(d=6, seed=seed).random(n), lo, hi), lo, hi)
-    batch = evaluate_many(topology, cooling, X, **kwargs)
-    if not batch.feasible.any():
-        raise ValueError(f"n: no feasible design among {n} samples of {topology} with this cooling; sample more")
-    order = np.flatnonzero(batch.feasible)[np.argsort(batch.total_mass[batch.feasible])][:starts]
-    xs, mass, evaluations = X[order].copy(), batch.total_mass[order].copy(), n
-    start, start_mass = xs[0].copy(), float(mass[0])
-    span = hi - lo
-    rng = np.random.default_rng(seed)
-    step = np.full(len(order), 0.05)
-    scales = np.array([1.0, 0.5, 0.25, 0.125])
-    poles = np.zeros((2, 6))
-    poles[:, 3] = (1.0, -1.0)
-    while refine and np.any(step >= min_step):
-        moving = np.flatnonzero(step >= min_step)
-        groups = []
-        for k in moving:
-            compass = (np.eye(6)[None, :, :] * (step[k] * scales[:, None, None] * span)).reshape(-1, 6)
-            directions = rng.normal(size=(64, 6))
-            directions *= step[k] * span / np.linalg.norm(directions, axis=1, keepdims=True)
-            groups.append(np.clip(xs[k] + np.vstack([compass, -compass, poles, directions]), lo, hi))
-        b = evaluate_many(topology, cooling, np.vstack(groups), **kwargs)
-        evaluations += len(b)
-        size = len(groups[0])
-        for g, k in enumerate(moving):
-            part = slice(g * size, (g + 1) * size)
-            better = b.feasible[part] & (b.total_mass[part] < mass[k] * (1 - 1e-12))
-            if better.any():
-                j = int(np.flatnonzero(better)[np.argmin(b.total_mass[part][better])])
-                xs[k], mass[k] = groups[g][j], b.total_mass[part][j]
-            else:
-                step[k] /= 2
-    best = int(np.argmin(mass))
-    final = evaluate_many(topology, cooling, xs[best][None, :], **kwargs)
-    g = final.constraints[0]
-    j = int(np.argmax(g))
-    return Search(x=xs[best].copy(), design=final, binding=CONSTRAINT_NAMES[j], margin=float(g[j]), start=start,
-                  start_mass=start_mass, step=2 * float(step[best]), evaluations=evaluations + 1)
