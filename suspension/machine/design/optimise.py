@@ -1,6 +1,8 @@
 """The optimiser: pymoo's NSGA-II (blank2020) for the Pareto front of total mass against copper loss.
 
-Deterministic for a seed; the minimum-mass design is the front's lightest feasible member.
+Each generation is evaluated as one call of :func:`~.batch.evaluate_many` (pymoo's vectorised problem), the front's
+members are then reported by the per-design :func:`~.evaluate.evaluate`. Deterministic for a seed; the
+minimum-mass design is the front's lightest feasible member.
 """
 
 from __future__ import annotations
@@ -14,8 +16,19 @@ from ..._extras import require
 from ..._validate import choice, positive
 from ..design_topology import TOPOLOGIES
 from ..thermal import COOLINGS, Cooling
+from ..thermal_materials import winding_limit
+from .batch import DesignBatch, evaluate_many
 from .evaluate import evaluate
-from .parameters import AMBIENT, BOUNDS, CONSTRAINT_NAMES, FORCE, RUNAWAY_LOSS_FACTOR, Design, ranked_constraints
+from .parameters import (
+    AMBIENT,
+    BOUNDS,
+    CONSTRAINT_NAMES,
+    FORCE,
+    RUNAWAY_LOSS_FACTOR,
+    RUNAWAY_RANK_TEMPERATURE,
+    THERMAL_CONSTRAINTS,
+    Design,
+)
 
 
 @dataclass(frozen=True)
@@ -33,11 +46,24 @@ class Front:
         return self.designs[0] if self.designs else None
 
 
+def batch_objectives(b: DesignBatch) -> tuple[np.ndarray, np.ndarray]:
+    """The optimiser's objectives ``(N, 2)`` (total mass kg, copper loss W) and constraints ``(N, 7)`` of a batch,
+    ranked as :func:`~.parameters.ranked_constraints` ranks one design: a runaway design's thermal constraints at
+    :data:`~.parameters.RUNAWAY_RANK_TEMPERATURE` against its limits and its loss
+    :data:`~.parameters.RUNAWAY_LOSS_FACTOR` times its loss at 20 °C (finite values a ranking can order)."""
+    G = b.constraints.copy()
+    limits = np.array([winding_limit(b.insulation), b.insulation_limit, b.magnet_limit])
+    G[np.ix_(b.runaway, np.arange(G.shape[1])[THERMAL_CONSTRAINTS])] = (RUNAWAY_RANK_TEMPERATURE - limits) / 100
+    loss = np.where(b.runaway, RUNAWAY_LOSS_FACTOR * b.copper_loss_20, b.copper_loss)
+    return np.column_stack([b.total_mass, loss]), G
+
+
 def optimise(topology: str, cooling: str | Cooling, pop_size: int = 40, generations: int = 40, seed: int = 16,
              ambient: float = AMBIENT, force: float = FORCE) -> Front:
     """Pareto front of total mass against copper loss by NSGA-II (pymoo), deterministic for a ``seed``.
 
-    The design vector is real-coded (the pole count is rounded inside :func:`evaluate`); constraints are
+    The design vector is real-coded (the pole count is rounded inside the evaluation); every generation is one
+    :func:`~.batch.evaluate_many` call (:func:`batch_objectives`); constraints are
     those of :data:`CONSTRAINT_NAMES` (a runaway design is ranked by
     :func:`~.parameters.ranked_constraints` and charged :data:`~.parameters.RUNAWAY_LOSS_FACTOR` times its
     loss at 20 °C). ``cooling`` is a name of :data:`~suspension.machine.thermal.COOLINGS` or a
@@ -46,7 +72,7 @@ def optimise(topology: str, cooling: str | Cooling, pop_size: int = 40, generati
     """
     require("pymoo", extra="design")
     from pymoo.algorithms.moo.nsga2 import NSGA2
-    from pymoo.core.problem import ElementwiseProblem
+    from pymoo.core.problem import Problem as PymooProblem
     from pymoo.optimize import minimize
 
     choice("topology", topology, TOPOLOGIES)
@@ -56,18 +82,16 @@ def optimise(topology: str, cooling: str | Cooling, pop_size: int = 40, generati
     if pop_size * generations > 20000:
         raise ValueError(f"pop_size × generations = {pop_size * generations}; the limit is 20000 evaluations")
     lo, hi = (np.array(b, dtype=float) for b in BOUNDS[topology])
-    cache: dict = {}
+    count = [0]
 
-    class Problem(ElementwiseProblem):
+    class Problem(PymooProblem):
         def __init__(self):
             super().__init__(n_var=6, n_obj=2, n_ieq_constr=len(CONSTRAINT_NAMES), xl=lo, xu=hi)
 
-        def _evaluate(self, x, out, *args, **kwargs):
-            d = evaluate(topology, cooling, x, force=force, ambient=ambient)
-            cache[tuple(np.round(x, 12))] = d
-            loss = RUNAWAY_LOSS_FACTOR * d.copper_loss_20 if d.runaway else d.copper_loss
-            out["F"] = [d.total_mass, loss]
-            out["G"] = list(ranked_constraints(d))
+        def _evaluate(self, X, out, *args, **kwargs):
+            b = evaluate_many(topology, cooling, np.clip(X, lo, hi), force=force, ambient=ambient)
+            count[0] += len(b)
+            out["F"], out["G"] = batch_objectives(b)
 
     t0 = time.perf_counter()
     res = minimize(Problem(), NSGA2(pop_size=pop_size), ("n_gen", generations), seed=seed, verbose=False)
@@ -76,9 +100,9 @@ def optimise(topology: str, cooling: str | Cooling, pop_size: int = 40, generati
     if res.X is not None:
         X = np.atleast_2d(res.X)
         for x in X:
-            d = cache.get(tuple(np.round(x, 12))) or evaluate(topology, cooling, x, force=force, ambient=ambient)
+            d = evaluate(topology, cooling, x, force=force, ambient=ambient)
             if d.feasible:
                 designs.append(d)
     designs.sort(key=lambda d: (d.total_mass, d.copper_loss))
-    return Front(topology, kind, tuple(designs), seconds, len(cache))
+    return Front(topology, kind, tuple(designs), seconds, count[0])
 
