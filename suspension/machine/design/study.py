@@ -19,6 +19,7 @@ from ..thermal import COOLINGS
 from .optimise import Front, optimise
 from .parameters import Design
 from .rating import prototype_rated
+from .refine import refine_cooling
 from .verify import demag_margin, verify
 
 LIGHT = {"pop_size": 24, "generations": 20}
@@ -29,16 +30,35 @@ FULL = {"pop_size": 60, "generations": 80}
 VERIFIED_PER_COOLING = 3
 """How many front designs per cooling the FEA checks in one round."""
 VERIFY_ROUNDS = 4
-"""Rounds of verification — each moves further along the front (heavier, cooler designs) for the coolings
-whose checked designs all failed (force, limits or demagnetisation)."""
+"""Rounds of verification of front designs for a cooling whose refined design fails a check — each moves further
+along the front (heavier, cooler designs)."""
+
+
+def _passed(d: Design) -> bool:
+    """A refined design keeps every limit and has a non-negative demagnetisation margin."""
+    return bool(d.feasible and d.demag_margin is not None and d.demag_margin >= 0)
+
+
+def _refined(key: tuple, seeds: dict, seed: int):
+    """:func:`~.refine.refine_cooling` of one (topology, cooling), ``None`` where it finds no corrected design."""
+    try:
+        return refine_cooling(key[1], topologies=(key[0],), seeds=seeds, seed=seed)
+    except ValueError:
+        return None
 
 
 def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["generations"], seed: int = 16,
                  verify_fea: bool = True, workers: int = 2, scheduler: str | None = None) -> dict:
-    """Fronts for every topology and cooling, the lightest FEA-verified design per cooling, and the prototype.
+    """Fronts for every topology and cooling, the lightest FEA-corrected design per cooling, and the prototype.
 
-    Returns ``{"fronts": {(topology, cooling): Front}, "best": {cooling: Design}, "prototype": Design,
-    "seconds": {"optimisation": s, "verification": s}}``. Deterministic for given arguments.
+    The fronts come from :func:`~.optimise.optimise`; per cooling, :func:`~.refine.refine_cooling` (seeded with the
+    fronts' designs) refines the lightest design to its constraint boundary and corrects it by the FEA to the duty's
+    force within :data:`~.refine.FORCE_TOLERANCE`, then checks its limits and its demagnetisation margin. Only for a
+    cooling whose refined design fails a check (with ``verify_fea``) are the fronts' designs FEA-verified instead
+    (:func:`~.verify.verify`, :data:`VERIFY_ROUNDS` rounds). Returns ``{"fronts": {(topology, cooling): Front},
+    "best": {cooling: Design}, "refined": {cooling: [Refined.as_dict() per topology, with "passed"]},
+    "prototype": Design, "checked": [Design], "seconds": {"optimisation": s, "refinement": s, "verification": s}}``
+    (wall times). Deterministic for given arguments.
     """
     t0 = time.perf_counter()
     keys = [(t, c) for c in COOLINGS for t in TOPOLOGIES]
@@ -50,9 +70,29 @@ def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["ge
         fronts = {k: optimise(k[0], k[1], pop_size, generations, seed) for k in keys}
     t_opt = time.perf_counter() - t0
     t1 = time.perf_counter()
+    best: dict[str, Design] = {}
+    refined: dict[str, dict] = {}
+    if verify_fea:
+        # every topology refined and corrected on its own (the FEA correction differs between topologies), the
+        # lightest that keeps its limits and its demagnetisation margin taken
+        args = {k: {k[0]: [d.x for d in fronts[k].designs]} for k in keys}
+        if workers > 1:
+            with ProcessPoolExecutor(max_workers=int(workers)) as pool:
+                futures = {k: pool.submit(_refined, k, args[k], seed) for k in keys}
+                found = {k: f.result() for k, f in futures.items()}
+        else:
+            found = {k: _refined(k, args[k], seed) for k in keys}
+        for c in COOLINGS:
+            candidates = [found[(t, c)] for t in TOPOLOGIES if found[(t, c)] is not None]
+            refined[c] = [dict(r.as_dict(), topology=r.design.topology, total_mass=r.design.total_mass,
+                               passed=_passed(r.design)) for r in candidates]
+            good = [r.design for r in candidates if _passed(r.design)]
+            if good:
+                best[c] = min(good, key=lambda d: d.total_mass)
+    t_ref = time.perf_counter() - t1
+    t1 = time.perf_counter()
     pools = {c: sorted((d for (t, cc), f in fronts.items() if cc == c for d in f.designs),
                        key=lambda d: d.total_mass) for c in COOLINGS}
-    best: dict[str, Design] = {}
     checked_all: list[Design] = []
     ok = lambda d: d.feasible and (not verify_fea or (d.fea_force is not None and d.demag_margin is not None  # noqa: E731
                                                        and d.demag_margin >= 0))
@@ -71,13 +111,13 @@ def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["ge
     proto = prototype_rated("natural", fea=verify_fea)
     if verify_fea:
         proto = replace(proto, demag_margin=demag_margin(proto))
-    return {"fronts": fronts, "best": best, "prototype": proto, "checked": checked_all,
-            "seconds": {"optimisation": t_opt, "verification": time.perf_counter() - t1}}
+    return {"fronts": fronts, "best": best, "refined": refined, "prototype": proto, "checked": checked_all,
+            "seconds": {"optimisation": t_opt, "refinement": t_ref, "verification": time.perf_counter() - t1}}
 
 
 STUDY_FILE = "design_study.json"
 """The light study as computed by :func:`design_study` (written by :data:`RECORD_COMMAND`), beside this module."""
-MODEL_VERSION = "771b579fc6610ba3"
+MODEL_VERSION = "refined-fea-1000N-1"
 """Version of the models the stored study rests on (design, field models, thermal network, materials, FEA,
 sizing, magnets, the magnet catalogue). A developer changes it on purpose when a change alters what the study
 computes, then re-records the study with :data:`RECORD_COMMAND`."""
@@ -102,7 +142,7 @@ def study_to_json(study: dict, seed: int, args: dict) -> str:
         "fronts": {f"{t}|{c}": {"designs": [d.as_dict() for d in f.designs], "seconds": f.seconds,
                                 "evaluations": f.evaluations} for (t, c), f in study["fronts"].items()},
         "best": {c: d.as_dict() for c, d in study["best"].items()},
-        "checked": [d.as_dict() for d in study.get("checked", [])],
+        "refined": study.get("refined", {}), "checked": [d.as_dict() for d in study.get("checked", [])],
         "prototype": study["prototype"].as_dict(), "seconds": study["seconds"]}, indent=0)
 
 
@@ -114,7 +154,7 @@ def study_from_json(text: str) -> dict:
         t, c = key.split("|")
         fronts[(t, c)] = Front(t, c, tuple(_design_from(d) for d in f["designs"]), f["seconds"], f["evaluations"])
     return {"fronts": fronts, "best": {c: _design_from(d) for c, d in raw["best"].items()},
-            "checked": [_design_from(d) for d in raw.get("checked", [])],
+            "refined": raw.get("refined", {}), "checked": [_design_from(d) for d in raw.get("checked", [])],
             "prototype": _design_from(raw["prototype"]), "seconds": raw["seconds"], "seed": raw["seed"],
             "args": raw["args"], "fingerprint": raw["fingerprint"]}
 
