@@ -47,3 +47,22 @@ def main(as_json: bool = False) -> str:
     if as_json:
         return tables.as_json(rows)
     return pd.DataFrame(rows).set_index("cooling").to_string(na_rep="n/a")
+
+
+REFINEMENT_FIELDS = ("cooling", "topology", "total_mass_kg", "binding", "rounds", "fea_force_N", "force_scale",
+                     "demag_margin_kA_m", "passed")
+
+
+def refinement_rows(study: dict | None = None) -> list[dict]:
+    """How each (cooling, topology) was refined and FEA-corrected (:func:`~suspension.machine.design.refine_cooling`).
+
+    Per row (:data:`REFINEMENT_FIELDS`): the final total mass (kg), binding constraint, the refine-and-correct rounds
+    it took, its last FEA force (N), correction and demagnetisation margin at twice its current (kA/m), and whether
+    it kept every limit and that margin.
+    """
+    s = load_study() if study is None else study
+    return [{"cooling": c, "topology": r["topology"], "total_mass_kg": _rounded(r["total_mass"], 2),
+             "binding": r["binding"], "rounds": len(r["rounds"]), "fea_force_N": _rounded(r["rounds"][-1]["fea_force"]),
+             "force_scale": _rounded(r["rounds"][-1]["force_scale"], 4),
+             "demag_margin_kA_m": _rounded(r.get("demag_margin")), "passed": bool(r["passed"])}
+            for c in COOLINGS for r in s.get("refined", {}).get(c, [])]

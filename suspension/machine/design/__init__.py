@@ -16,6 +16,8 @@ length) with three coolings (natural convection, forced air, a water jacket) and
 * :mod:`.batch` — the same evaluation over arrays of designs (:func:`evaluate_many`), the analytic stage of the
   optimiser and the search; :func:`to_design` reports one row through :func:`evaluate`;
 * :mod:`.search` — :func:`search_designs`: a Latin hypercube and a batched pattern search to the constraint boundary;
+* :mod:`.refine` — :func:`refine_cooling`: the lightest design per topology refined to its constraint boundary and
+  FEA-corrected to the duty's force within :data:`FORCE_TOLERANCE`;
 * :mod:`.optimise` — pymoo's NSGA-II (blank2020) for the Pareto front of total mass against copper loss, with
   a fixed seed (deterministic); the minimum-mass design is the front's lightest feasible member;
 * :mod:`.verify` — the lightest front designs per cooling re-solved by the nonlinear axisymmetric FEA at their
@@ -57,6 +59,7 @@ from .parameters import (
     binding_thermal_limit,
 )
 from .rating import FeaRating, continuous_rating, fea_thermal_rating, prototype_rated
+from .refine import FORCE_TOLERANCE, MAX_ROUNDS, Refined, local_refine, refine_cooling
 from .search import Search, pattern_search, search_designs
 from .study import (
     FULL,
@@ -80,6 +83,7 @@ __all__ = [
     "FEA_TOLERANCE", "FILL_FACTOR", "FORCE", "INSULATION", "LINER", "MAGNET", "MAX_DIAMETER", "MAX_LENGTH",
     "PEAK_SPEED", "STEEL_LIMIT", "STROKE", "THERMAL_CONSTRAINTS", "THERMAL_LIMITS", "Design",
     "binding_thermal_limit",
+    "FORCE_TOLERANCE", "MAX_ROUNDS", "Refined", "local_refine", "refine_cooling",
     "DesignBatch", "evaluate_many", "to_design", "Search", "pattern_search", "search_designs",
     "evaluate", "magnetics", "prototype_design", "reevaluate", "thermal_geometry",
     "Front", "optimise",

@@ -85,6 +85,7 @@ def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["ge
         for c in COOLINGS:
             candidates = [found[(t, c)] for t in TOPOLOGIES if found[(t, c)] is not None]
             refined[c] = [dict(r.as_dict(), topology=r.design.topology, total_mass=r.design.total_mass,
+                               x=list(r.design.x), feasible=r.design.feasible, demag_margin=r.design.demag_margin,
                                passed=_passed(r.design)) for r in candidates]
             good = [r.design for r in candidates if _passed(r.design)]
             if good:
