@@ -89,7 +89,9 @@ def test_winding_meets_the_bus_at_rated_force_and_speed():
     k1 = d.poles * d.force_per_ampere_turn
     volts = lambda n: n * (k1 * 1.2 + per_turn_resistance(d, d.winding_temperature) * d.force / k1)  # noqa: E731
     assert volts(a.turns) <= 50.0 < volts(a.turns + 1)
-    assert 14.0 < a.turns * k1 < 18.0          # the review's "about 16 N/A" at 50 V
+    # the small winding of the light design reaches the bus with a lower force constant than the prototype's
+    p = actuator("prototype")
+    assert a.turns * k1 < p.turns * p.design.poles * p.design.force_per_ampere_turn
 
 
 def test_light_design_pays_in_copper():

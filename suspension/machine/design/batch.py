@@ -420,10 +420,12 @@ def _evaluate_chunk(topology, cool, X, force, ambient, m, insulation, limit, for
         fpa = unit_fpa[i] * br / force_scale
         pole_flux = unit_pole[i] * br
         r3 = np.sqrt(g["r2"] ** 2 + pole_flux / (2 * math.pi * ARMATURE_FLUX_DENSITY))
+        # solid steel is checked with the magnets at the ambient, their coldest and strongest state in the duty
+        cold = m.remanence * (1.0 + m.alpha_br * (min(ambient, m.valid_max) - 20.0))
         if topology == "axial":
-            steel = pole_flux / (2 * math.pi * g["r1"] * g["hp"])
+            steel = unit_pole[i] * cold / (2 * math.pi * g["r1"] * g["hp"])
         elif topology == "radial":
-            steel = unit_rod[i] * br / (math.pi * g["ri"] ** 2)
+            steel = unit_rod[i] * cold / (math.pi * g["ri"] ** 2)
         else:
             steel = np.zeros(i.size)
         fixed, moving, L = _masses(topology, g, r3, housing, coils[i], m.density)

@@ -115,10 +115,12 @@ def evaluate(topology: str, cooling: str | Cooling, x, force: float = FORCE, amb
         fpa = mg.force_per_ampere_turn / force_scale
         r3 = math.sqrt(geo["r2"] ** 2 + mg.pole_flux / (2 * math.pi * ARMATURE_FLUX_DENSITY)) \
             if armature_radius is None else positive("armature_radius", armature_radius)
+        # solid steel is checked with the magnets at the ambient, their coldest and strongest state in the duty
+        cold = m.remanence_at(min(ambient, getattr(m, "valid_max", 200.0)))
         if topology == "axial":
-            steel = mg.pole_flux / (2 * math.pi * geo["r1"] * geo["hp"])
+            steel = unit.pole_flux * cold / (2 * math.pi * geo["r1"] * geo["hp"])
         elif topology == "radial":
-            steel = mg.rod_flux / (math.pi * geo["ri"] ** 2)
+            steel = unit.rod_flux * cold / (math.pi * geo["ri"] ** 2)
         else:
             steel = 0.0
         coils = math.ceil((geo["poles"] * geo["tau"] + STROKE) / (geo["tau"] / 2) - 1e-9)

@@ -34,7 +34,8 @@ FILL_FACTOR = 0.6
 ARMATURE_FLUX_DENSITY = 1.5
 """Laminated armature wall sized for this peak flux density, T (*design*)."""
 STEEL_LIMIT = 1.8
-"""Largest flux density allowed in solid steel poles or rods, T (*design*)."""
+"""Largest flux density allowed in solid steel poles or rods, T (*design*), with the magnets at the ambient (their
+coldest, strongest state: a design sized at its hot-magnet point must not saturate when cool)."""
 FEA_TOLERANCE = 0.05
 """Largest FEA/analytical force deviation accepted before a design is corrected."""
 FEA_H = 0.004
