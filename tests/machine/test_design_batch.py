@@ -279,11 +279,13 @@ def test_bad_thermal_inputs_name_the_parameter():
 
 @pytest.mark.parametrize("cooling", COOLINGS)
 def test_search_refines_to_the_constraint_boundary(cooling):
-    """The refined design is feasible, no heavier than the stored study's best for the cooling (same topology),
-    a constraint binds (at 0 to the search's resolution) and no lighter neighbour at its last step is feasible."""
+    """Searched at the stored best's FEA correction and seeded with it, the refined design is feasible, no heavier
+    than that best (same topology), a constraint binds (at 0 to the search's resolution) and no lighter neighbour at
+    its last step is feasible."""
     raw = json.loads(Path(dz.__file__).with_name(dz.STUDY_FILE).read_text(encoding="utf-8"))
     stored = raw["best"][cooling]
-    found = search_designs(stored["topology"], cooling, n=2048, starts=2)
+    scale = stored["force_scale"]
+    found = search_designs(stored["topology"], cooling, n=2048, starts=2, seeds=[stored["x"]], force_scale=scale)
     assert found.design.feasible[0]
     assert found.total_mass <= stored["total_mass"]
     assert found.total_mass <= found.start_mass
@@ -292,7 +294,8 @@ def test_search_refines_to_the_constraint_boundary(cooling):
     steps = found.step * (hi - lo) * np.eye(6)
     poles = np.zeros((2, 6))
     poles[:, 3] = (1.0, -1.0)
-    near = evaluate_many(stored["topology"], cooling, np.clip(found.x + np.vstack([steps, -steps, poles]), lo, hi))
+    near = evaluate_many(stored["topology"], cooling, np.clip(found.x + np.vstack([steps, -steps, poles]), lo, hi),
+                         force_scale=scale)
     lighter = near.total_mass < found.total_mass * (1 - 1e-12)
     assert lighter.any()
     assert not np.any(near.feasible & lighter)
