@@ -78,7 +78,8 @@ def test_app_notebook_keeps_views_and_their_dependencies():
         {"cell_type": "code", "source": "y_explorer(params)"}]}
     app = make_app.build_app_notebook(nb, "01-x")
     code = [c["source"] for c in app["cells"] if c["cell_type"] == "code"]
-    assert "import numpy as np" in code[0] and "from x import y_explorer" in code[0] and "heavy" not in code[0]
+    # the imports are cut to the names the kept cells use: numpy served only the dropped computation
+    assert "from x import y_explorer" in code[0] and "numpy" not in code[0] and "heavy" not in code[0]
     assert "params = 3" in code and "y_explorer(params)" in code
     assert not any("unused" in c for c in code)
     md = [c["source"] for c in app["cells"] if c["cell_type"] == "markdown"]
@@ -109,3 +110,16 @@ def test_colab_cell_is_idempotent_and_follows_the_config(tmp_path):
     data = json.loads(nb.read_text(encoding="utf-8"))
     assert sum(c.get("id") == colab_cell.CELL_ID for c in data["cells"]) == 1
     assert "fork/handbook.git@dev" in data["cells"][0]["source"]
+
+
+def test_every_chapter_carries_the_colab_cell_the_tool_writes():
+    """Each chapter's Colab cell installs what the chapters import (the ``book`` extra), as tools/colab_cell.py
+    writes it for the configured repository: a chapter edited by hand or left behind by the tool fails here."""
+    url, branch = colab_cell.repository()
+    expected = colab_cell.cell_source(url, branch)
+    assert "suspension[book] @ git+" in expected
+    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        cells = json.loads(nb.read_text(encoding="utf-8"))["cells"]
+        colab = [c for c in cells if c.get("id") == colab_cell.CELL_ID]
+        assert len(colab) == 1, f"{nb.name}: {len(colab)} Colab cells"
+        assert "".join(colab[0]["source"]) == expected, f"{nb.name}: run tools/colab_cell.py"
