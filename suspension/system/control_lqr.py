@@ -21,11 +21,12 @@ closed (:func:`suspension.system.control_laws.closed_loop`).
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
-from scipy.linalg import solve_continuous_lyapunov
+from scipy.linalg import solve_continuous_are, solve_continuous_lyapunov
 
 from .._extras import ensure
 from .._validate import non_negative, positive
@@ -131,7 +132,22 @@ def lqr_design(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeights())
         raise ValueError("weights must be an LQRWeights")
     A, B, G, _, _ = design_model(params)
     Q, R, N = cost_matrices(params, weights)
-    K, P, poles = ct.lqr(A, B, Q, R, N)
+    try:
+        with warnings.catch_warnings():
+            # slycot flags a solution it could not scale well (light wheel, soft spring, little damping):
+            # then SciPy's Schur-method solver answers instead, and either way the residual is checked below
+            warnings.simplefilter("error", UserWarning)
+            K, P, poles = ct.lqr(A, B, Q, R, N)
+    except UserWarning:
+        P = solve_continuous_are(A, B, Q, R, s=N)
+        K = np.linalg.solve(R, B.T @ P + N.T)
+        poles = np.linalg.eigvals(A - B @ K)
+    P = np.asarray(P, float)
+    K = np.asarray(K, float)
+    residual = A.T @ P + P @ A - (P @ B + N) @ K + Q
+    if not np.all(np.isfinite(P)) or np.abs(residual).max() > 1e-6 * max(1.0, np.abs(Q).max(), np.abs(A.T @ P).max()):
+        raise ValueError(f"the LQR Riccati equation has no accurate solution for this car and weights "
+                         f"(relative residual {np.abs(residual).max() / max(1.0, np.abs(A.T @ P).max()):.1e})")
     return LQRDesign(A=A, B=B, G=G, Q=Q, R=R, N=N, K=np.asarray(K, float), P=np.asarray(P, float),
                      poles=np.asarray(poles), weights=weights)
 

@@ -30,7 +30,7 @@ from suspension.system.control_laws import (
     static_law,
 )
 from suspension.system.control_lqr import LQRWeights, cost_matrices, design_model, expected_cost, lqr, lqr_design
-from suspension.vehicle.quarter_car import TABLE_I, invariant_point, state_space
+from suspension.vehicle.quarter_car import TABLE_I, QuarterCar, invariant_point, state_space
 from suspension.vehicle.road import ISO8608_CLASSES, ISO8608_N0, iso8608_road
 
 DRIVE = Drive.from_design()
@@ -495,3 +495,15 @@ def test_saturation_clips_on_class_d_at_130():
     assert np.all(np.isfinite(sim["a_s"])) and sim["a_w"] > 0
     with pytest.raises(ValueError, match="rate"):
         simulate_saturated(C.controller("lqr"), road, rate=1e6)
+
+
+def test_lqr_solves_the_riccati_equation_where_slycot_reports_poor_scaling():
+    """A light wheel on a soft, lightly damped spring makes slycot's solver warn that its solution may be
+    inaccurate; the gains then come from SciPy's Schur solver and must solve the Riccati equation of the cost."""
+    car = QuarterCar(sprung_mass=218.0, unsprung_mass=25.0, spring_stiffness=1.2e4, tyre_stiffness=1.2e5, damping=500.0)
+    d = lqr_design(car, LQRWeights())
+    A, B, _, _, _ = design_model(car)
+    Q, Rm, N = cost_matrices(car, LQRWeights())
+    P = sla.solve_continuous_are(A, B, Q, Rm, s=N)
+    assert d.K == pytest.approx(np.linalg.solve(Rm, B.T @ P + N.T), rel=1e-6)
+    assert np.max(np.linalg.eigvals(A - B @ d.K).real) < 0

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from suspension.machine.design import ARMATURE_FLUX_DENSITY, thermal_geometry
@@ -41,6 +41,7 @@ def test_battery_is_mechanical_plus_copper_plus_drive(design, name):
 @given(ms=st.floats(150, 600), mu=st.floats(25, 80), ks=st.floats(1.2e4, 4e4), kt=st.floats(1.2e5, 3e5),
        b=st.floats(500, 3000), damper=st.sampled_from([0.0, 400.0]), name=st.sampled_from(STATIC_LAWS),
        road=st.sampled_from([("B", 50.0), ("C", 72.0), ("D", 100.0)]))
+@example(ms=218.0, mu=25.0, ks=1.2e4, kt=1.2e5, b=500.0, damper=0.0, name="lqr", road=("C", 72.0))  # slycot: "poor scaling"
 def test_suspension_absorbs_the_road_power_for_any_car(ms, mu, ks, kt, b, damper, name, road):
     """Whatever the car, the law and a parallel damper, the actuator and damper absorb π² k_t G_d(n0) n0² V.
 
