@@ -18,8 +18,10 @@ from typing import Any
 import matplotlib as mpl
 import matplotlib.gridspec  # noqa: F401  (mpl.gridspec)
 import matplotlib.pyplot as plt
+import matplotlib.transforms  # noqa: F401  (mpl.transforms)
 from cycler import cycler
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
 from PIL import Image as PILImage
 
 from ..report.tables import book_outputs
@@ -141,10 +143,108 @@ def _row_of_panels(fig) -> list | None:
     return [ax for _, ax in sorted(zip(cols, axes), key=lambda t: t[0])]
 
 
+def _wrap(text: str, chars: int) -> str:
+    """``text`` broken at spaces into lines of at most about ``chars`` characters, never inside a
+    ``$...$`` formula (a mathtext formula cannot span lines)."""
+    words, inside, word = [], False, ""
+    for ch in text:
+        if ch == "$":
+            inside = not inside
+        if ch == " " and not inside:
+            words.append(word)
+            word = ""
+        else:
+            word += ch
+    words.append(word)
+    lines = [""]
+    for w in words:
+        if lines[-1] and len(lines[-1]) + 1 + len(w) > chars:
+            lines.append(w)
+        else:
+            lines[-1] = f"{lines[-1]} {w}" if lines[-1] else w
+    return "\n".join(lines)
+
+
+def _fit_texts(fig, renderer) -> list:
+    """Wrap every title, suptitle and x-axis label of ``fig`` wider than its room (the panel's width,
+    the figure's for a suptitle) to that room; returns ``(text, original string)`` to restore."""
+    room_fig = 0.95 * fig.bbox.width
+    texts = [(t, room_fig) for t in (getattr(fig, "_suptitle", None), getattr(fig, "_supxlabel", None)) if t]
+    for ax in fig.get_axes():
+        for t in (ax.title, ax._left_title, ax._right_title, ax.xaxis.label):
+            texts.append((t, max(ax.bbox.width, 0.5 * room_fig)))
+    changed = []
+    for t, room in texts:
+        s = t.get_text()
+        if not s or "\n" in s or not t.get_visible():
+            continue
+        wide = t.get_window_extent(renderer).width
+        if wide > room:
+            changed.append((t, s))
+            t.set_text(_wrap(s, max(8, int(len(s) * room / wide))))
+    return changed
+
+
+def _hide_legends(fig) -> list:
+    """Hide every shown legend of ``fig`` (so that the phone layout is computed without them);
+    returns ``(owner, legend)`` for each, the owner an axes or the figure."""
+    hidden = [(ax, ax.get_legend()) for ax in fig.get_axes()] + [(fig, leg) for leg in fig.legends]
+    hidden = [(owner, leg) for owner, leg in hidden if leg is not None and leg.get_visible()]
+    for _, leg in hidden:
+        leg.set_visible(False)
+    return hidden
+
+
+def _one_column_legends(fig, renderer, hidden: list) -> None:
+    """Draw each legend of ``hidden`` (:func:`_hide_legends`) again in a single column, its labels
+    wrapped to the figure's width: an axes legend below its axes' tick labels and x label, a figure
+    legend below the figure; so that the phone-width figure is neither widened by a legend in several
+    columns nor has its curves covered. The axes' and the figure's legends are replaced (restore them
+    with :func:`_restore_legends`)."""
+    for owner, leg in hidden:
+        handles = list(leg.legend_handles)
+        em = leg._fontsize * fig.dpi / 72  # px
+        room = fig.bbox.x1 - (fig.bbox.x0 if owner is fig else max(owner.bbox.x0, fig.bbox.x0))
+        chars = max(12, int((room - 4.0 * em) / (0.6 * em)))  # handle and padding about 4 em
+        labels = [_wrap(t.get_text(), chars) for t in leg.get_texts()]
+        kw = {"ncols": 1, "fontsize": leg._fontsize, "title": leg.get_title().get_text() or None,
+              "title_fontsize": leg.get_title().get_fontsize(), "framealpha": leg.get_frame().get_alpha(),
+              "loc": "upper left", "bbox_to_anchor": (0, 0), "borderaxespad": 0}
+        if owner is fig:
+            new = Legend(fig, handles, labels, bbox_transform=fig.transFigure, **kw)
+            new.set_figure(fig)
+            fig.legends[fig.legends.index(leg)] = new
+        else:
+            below = (owner.bbox.y0 - owner.get_tightbbox(renderer).y0) * 72 / fig.dpi + 4
+            anchor = mpl.transforms.offset_copy(owner.transAxes, fig=fig, y=-max(below, 4), units="points")
+            owner.legend(handles, labels, bbox_transform=anchor, **kw)
+
+
+def _restore_legends(fig, hidden: list, fig_legends: list) -> None:
+    """Undo :func:`_hide_legends` and :func:`_one_column_legends`."""
+    fig.legends[:] = fig_legends
+    for owner, leg in hidden:
+        if owner is not fig:
+            owner.legend_ = leg
+        leg.set_visible(True)
+
+
+def _phone_bbox(fig, renderer) -> mpl.transforms.Bbox:
+    """The tight bounding box (inches, 0.1 in of padding) of ``fig`` cut to its width: text still too
+    wide is clipped rather than let widen the image."""
+    tight = fig.get_tightbbox(renderer)
+    width = fig.get_figwidth()
+    return mpl.transforms.Bbox([[max(tight.x0 - 0.1, 0.0), tight.y0 - 0.1], [min(tight.x1 + 0.1, width), tight.y1 + 0.1]])
+
+
 def png_bytes(fig, width: float | None = None) -> bytes:
-    """``fig`` as a PNG at :data:`DPI`, cropped to its drawn content as the inline backend does; with
-    ``width``, drawn that many inches wide, a row of panels stacked into a column (each panel 0.8 of the
-    figure's height); the figure is left as it was.
+    """``fig`` as a PNG at :data:`DPI`, cropped to its drawn content as the inline backend does; the
+    figure is left as it was.
+
+    With ``width`` (the phone image) it is drawn that many inches wide with the same fonts: a row of
+    panels is stacked into a column (each panel 0.8 of the figure's height), every legend is laid out
+    in one column below its axes, titles and x labels wider than their panel are wrapped, and the
+    crop is cut to the figure's width, so the image is at most ``width`` + 0.2 in wide.
 
     Parameters
     ----------
@@ -158,19 +258,40 @@ def png_bytes(fig, width: float | None = None) -> bytes:
     row = _row_of_panels(fig) if width is not None else None
     specs = [ax.get_subplotspec() for ax in row] if row else []
     buf = io.BytesIO()
+    texts: list = []
+    hidden: list = []
+    fig_legends = list(fig.legends)
+    # constrained layout starts from the axes' current positions: they are put back as well
+    positions = [(ax, ax.get_position(original=True).frozen(), ax.get_position().frozen()) for ax in fig.get_axes()]
     try:
+        if width is None:
+            fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
+            return buf.getvalue()
         if row:
             column = mpl.gridspec.GridSpec(len(row), 1, figure=fig)
             for k, ax in enumerate(row):
                 ax.set_subplotspec(column[k])
             fig.set_size_inches(width, 0.8 * size[1] * len(row))
-        elif width is not None:
+        else:
             fig.set_size_inches(width, size[1])
-        fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
+        renderer = fig.canvas.get_renderer()
+        hidden = _hide_legends(fig)
+        fig.draw_without_rendering()
+        texts = _fit_texts(fig, renderer)
+        fig.draw_without_rendering()
+        _one_column_legends(fig, renderer, hidden)
+        fig.draw_without_rendering()
+        fig.savefig(buf, format="png", dpi=DPI, bbox_inches=_phone_bbox(fig, renderer))
     finally:
+        _restore_legends(fig, hidden, fig_legends)
+        for t, s in texts:
+            t.set_text(s)
         for ax, sp in zip(row or [], specs):
             ax.set_subplotspec(sp)
         fig.set_size_inches(*size)
+        for ax, original, active in positions:
+            ax._set_position(original, which="original")
+            ax._set_position(active, which="active")
     return buf.getvalue()
 
 

@@ -1,0 +1,122 @@
+"""The phone image of the chapters' widest figures (a legend in several columns, a long panel title)
+is at most 4.4 in wide, so that text drawn at 10.5 pt measures at least 9 CSS px in a 360 px column,
+and drawing it leaves the desktop image byte for byte as it was."""
+
+import io
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from PIL import Image
+
+from suspension.views import style
+
+COLUMN_PX = 360  # the book's text column on a 390 px phone
+
+
+def _transmissibility():
+    from suspension import TABLE_I
+    from suspension.views.quarter_car_plots import plot_transmissibility
+    return plot_transmissibility(TABLE_I)
+
+
+def _run_from_rest():
+    from suspension import paper_run, table_iii_road
+    from suspension.views.quarter_car_plots import plot_run
+    return plot_run(paper_run(table_iii_road(2), "start-up"), title="1.2 Hz / 35 mm + 9 Hz / 1.5 mm, from rest")
+
+
+def _invariant_point():
+    from suspension import TABLE_I
+    from suspension.views.quarter_car_plots import plot_invariant_point
+    return plot_invariant_point(TABLE_I)
+
+
+def _sizing_explorer():
+    from suspension.views.machine_widgets import render_sizing
+    return render_sizing(110, 1000)[0]
+
+
+def _measurement():
+    from suspension.rig.workbench import EXAMPLE_FILE, read_measurement
+    from suspension.views.workbench_plots import plot_measurement
+    return plot_measurement(read_measurement(EXAMPLE_FILE))
+
+
+def _rig_traces():
+    """Chapter 4's Figs 18-19 layout (a three-column legend below the axes), on short synthetic traces."""
+    from types import SimpleNamespace
+
+    from suspension.views.workbench_plots import plot_rig
+    t = np.linspace(3.0, 4.0, 200)
+    runs = {name: SimpleNamespace(t=t, a_s=np.sin(20 * t + k), force=300 * np.cos(20 * t + k))
+            for k, name in enumerate(("generator (0.39 Ω per phase)", "passive damper 1363 N·s/m", "skyhook active"))}
+    return plot_rig(runs, (3.0, 4.0))
+
+
+def _boundaries():
+    from suspension.vehicle.ride import table_iii_exposures
+    from suspension.views.comfort_plots import plot_boundaries
+    return plot_boundaries({f"paper Table III case {c}": acc for c, (acc, _) in table_iii_exposures().items()})
+
+
+FIGURES = {"ch1 transmissibility": _transmissibility, "ch1 run from rest": _run_from_rest,
+           "ch1 invariant point": _invariant_point, "ch2 sizing explorer": _sizing_explorer,
+           "ch4 measurement": _measurement, "ch4 rig traces": _rig_traces, "ch5 boundaries": _boundaries}
+
+
+def _figure(drawn):
+    first = drawn.flat[0] if isinstance(drawn, np.ndarray) else drawn
+    return first if hasattr(first, "savefig") else first.figure
+
+
+def _texts(fig) -> list[str]:
+    """The titles, axis labels and legend entries of ``fig`` (not its tick labels, set at each draw)."""
+    out = [fig.get_suptitle()]
+    for ax in fig.get_axes():
+        out += [ax.get_title(loc) for loc in ("left", "center", "right")] + [ax.get_xlabel(), ax.get_ylabel()]
+    for leg in [ax.get_legend() for ax in fig.get_axes()] + list(fig.legends):
+        out += [t.get_text() for t in leg.get_texts()] if leg is not None else []
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(FIGURES))
+def test_phone_image_fits_a_phone_column_and_leaves_the_desktop_image(name):
+    # a constrained layout starts from the axes' last positions, so a figure may move by a pixel from one
+    # draw to the next: the figure drawn for the desktop, for a phone and for the desktop again is
+    # compared with its twin drawn twice for the desktop
+    fig, twin = _figure(FIGURES[name]()), _figure(FIGURES[name]())
+    assert style.needs_phone_image(fig)
+    style.png_bytes(fig)
+    style.png_bytes(twin)
+    texts = _texts(fig)
+    legends = [ax.get_legend() for ax in fig.get_axes()] + list(fig.legends)
+    phone = Image.open(io.BytesIO(style.png_bytes(fig, style.PHONE_WIDTH)))
+    assert phone.width <= style.PHONE_MAX_WIDTH * style.DPI
+    assert phone.height > 0.5 * phone.width
+    # the smallest text these figures draw (9 pt legends) measures at least 9 CSS px as shown
+    assert 9 / 72 * style.DPI * min(1.0, COLUMN_PX / phone.width) >= 9
+    assert _texts(fig) == texts
+    assert [ax.get_legend() for ax in fig.get_axes()] + list(fig.legends) == legends
+    assert style.png_bytes(fig) == style.png_bytes(twin)
+    plt.close("all")
+
+
+def test_phone_image_stacks_legends_in_one_column_and_wraps_long_titles():
+    fig, axes = style.figure(1, 2, size="row2")
+    for k, ax in enumerate(axes):
+        for j in range(4):
+            ax.plot([0, 1], [j, j + k], label=f"a curve with a long label number {j}")
+        ax.set_title("a panel title much longer than a phone's column is wide, with $z_s - z_u$ in it")
+    axes[0].legend(ncols=2, loc="upper center", bbox_to_anchor=(0.5, -0.2))
+    fig.legend(*axes[1].get_legend_handles_labels(), ncols=4, loc="outside lower center")
+    fig.suptitle("a figure title that is also far wider than four inches at thirteen points")
+    before = [ax.get_title() for ax in axes] + [fig.get_suptitle()]
+    desktop = style.png_bytes(fig)
+    assert style.png_bytes(fig) == desktop  # this layout is the same from draw to draw
+    phone = Image.open(io.BytesIO(style.png_bytes(fig, style.PHONE_WIDTH)))
+    assert phone.width <= (style.PHONE_WIDTH + 0.2) * style.DPI
+    assert [ax.get_title() for ax in axes] + [fig.get_suptitle()] == before
+    assert style.png_bytes(fig) == desktop
+    assert style._wrap("a $z_s - z_u$ b c", 4) == "a\n$z_s - z_u$\nb c"
+    plt.close("all")
