@@ -170,10 +170,19 @@ def _cell(render: Callable, kwargs: dict[str, Any], where: str) -> w.Widget:
 def _phone_png(fig) -> tuple[bytes, int] | None:
     """In the book's build, a figure too wide for a phone drawn again at phone width
     (:func:`style.png_bytes`: same fonts, panels stacked), as a palette PNG with its width in px;
-    otherwise ``None``."""
-    if isinstance(fig, np.ndarray) or not book_outputs() or not style.needs_phone_image(fig):
+    otherwise ``None``. A blitted view's pixels (:class:`~.vehicle_live.BlitPixels`) are drawn again by
+    their view (:meth:`~.vehicle_live.BlitFigure.phone_png`)."""
+    if not book_outputs():
         return None
-    png = style.png_bytes(fig, style.PHONE_WIDTH)
+    if isinstance(fig, np.ndarray):  # a blitted view's pixels: that view draws the state again
+        blit = getattr(fig, "blit", None)
+        if blit is None or fig.shape[1] <= style.PHONE_MAX_WIDTH * style.DPI:
+            return None
+        png = blit.phone_png()
+    elif style.needs_phone_image(fig):
+        png = style.png_bytes(fig, style.PHONE_WIDTH)
+    else:
+        return None
     with PILImage.open(io.BytesIO(png)) as img:
         pixels = np.asarray(img.convert("RGB"))
     return _png(pixels), pixels.shape[1]

@@ -166,12 +166,14 @@ def _wrap(text: str, chars: int) -> str:
 
 
 def _fit_texts(fig, renderer) -> list:
-    """Wrap every title, suptitle and x-axis label of ``fig`` wider than its room (the panel's width,
-    the figure's for a suptitle) to that room; returns ``(text, original string)`` to restore."""
+    """Wrap every title, suptitle, x-axis label and text (captions, annotations) of ``fig`` wider than
+    its room (the panel's width, the figure's for a suptitle or a figure text) to that room; returns
+    ``(text, original string)`` to restore."""
     room_fig = 0.95 * fig.bbox.width
     texts = [(t, room_fig) for t in (getattr(fig, "_suptitle", None), getattr(fig, "_supxlabel", None)) if t]
+    texts += [(t, room_fig) for t in fig.texts]  # captions written with fig.text
     for ax in fig.get_axes():
-        for t in (ax.title, ax._left_title, ax._right_title, ax.xaxis.label):
+        for t in (ax.title, ax._left_title, ax._right_title, ax.xaxis.label, *ax.texts):
             texts.append((t, max(ax.bbox.width, 0.5 * room_fig)))
     changed = []
     for t, room in texts:

@@ -19,6 +19,13 @@ from PIL import Image as PILImage
 from . import style
 
 
+class BlitPixels(np.ndarray):
+    """The pixels of a :class:`BlitFigure` (an ordinary (h, w, 4) uint8 array) that keep the view they
+    came from as ``blit``, so that a precomputed explorer can draw the same state at phone width."""
+
+    blit: BlitFigure | None = None
+
+
 class BlitFigure:
     """A figure with a cached background and animated artists.
 
@@ -39,10 +46,11 @@ class BlitFigure:
         self.redraws = 0
         self._layout = fig.get_layout_engine()
 
-    def refresh_background(self) -> None:
-        """Render the static parts (after a change of limits or labels), laying the axes out again."""
+    def refresh_background(self, layout: bool = True) -> None:
+        """Render the static parts (after a change of limits or labels), laying the axes out again
+        unless ``layout`` is false (then they stay where they are)."""
         canvas = self.fig.canvas
-        if self._layout is not None:
+        if self._layout is not None and layout:
             self.fig.set_layout_engine(self._layout)
         canvas.draw()
         if self._layout is not None:  # freeze the layout: blitted artists must not move it
@@ -53,7 +61,8 @@ class BlitFigure:
     def phone_png(self) -> bytes:
         """The current state drawn at phone width (:func:`style.png_bytes`: same fonts, a row of panels
         stacked) as a palette PNG: every artist drawn and the axes laid out for that width; the figure is
-        then laid out again at its own size and its background refreshed."""
+        then left as it was (:func:`style.png_bytes` puts its axes back) and its background redrawn, so
+        that the desktop image is unchanged."""
         for a in self.artists:
             a.set_animated(False)
         try:
@@ -63,7 +72,9 @@ class BlitFigure:
         finally:
             for a in self.artists:
                 a.set_animated(True)
-            self.refresh_background()
+            if self._layout is not None:
+                self.fig.set_layout_engine("none")
+            self.refresh_background(layout=False)
 
     def fit(self, ax, y: np.ndarray | list, log: bool = False, margin: float = 1.1, shrink: float = 0.25) -> None:
         """Widen (or tighten) ``ax``'s y-limits if the data ``y`` leave them or fill less than ``shrink`` of them."""
@@ -92,15 +103,17 @@ class BlitFigure:
             ax.set_ylim(-pad if dlo < 0 else -0.05 * pad, pad if dhi > 0 else 0.05 * pad)
             self._bg = None
 
-    def rgba(self) -> np.ndarray:
-        """The current state as an (h, w, 4) uint8 array (background + artists)."""
+    def rgba(self) -> BlitPixels:
+        """The current state as an (h, w, 4) uint8 array (background + artists) that knows this view."""
         if self._bg is None:
             self.refresh_background()
         canvas = self.fig.canvas
         canvas.restore_region(self._bg)
         for a in self.artists:
             a.axes.draw_artist(a) if a.axes is not None else self.fig.draw_artist(a)
-        return np.asarray(canvas.buffer_rgba()).copy()
+        pixels = np.asarray(canvas.buffer_rgba()).copy().view(BlitPixels)
+        pixels.blit = self
+        return pixels
 
     def png(self) -> bytes:
         """The current state as PNG bytes (background + artists)."""

@@ -120,3 +120,24 @@ def test_phone_image_stacks_legends_in_one_column_and_wraps_long_titles():
     assert style.png_bytes(fig) == desktop
     assert style._wrap("a $z_s - z_u$ b c", 4) == "a\n$z_s - z_u$\nb c"
     plt.close("all")
+
+
+@pytest.mark.parametrize("render", ["grade", "ride"])
+def test_blitted_explorer_gets_a_phone_image_and_keeps_its_desktop_pixels(render, monkeypatch):
+    """Chapters 2 and 5's precomputed explorers store a blitted view's pixels: in the book's build the
+    view draws the same state again at phone width, and its next desktop image is unchanged."""
+    from suspension.report.tables import BOOK_OUTPUTS
+    from suspension.views import static
+    from suspension.views.magnet_widgets import render_grade
+    from suspension.views.vehicle_explorers import render_ride
+
+    draw = {"grade": render_grade, "ride": render_ride}[render]
+    monkeypatch.setenv(BOOK_OUTPUTS, "1")
+    pixels = draw()[0]
+    assert pixels.shape[1] > style.PHONE_MAX_WIDTH * style.DPI
+    png, width = static._phone_png(pixels)
+    assert width == Image.open(io.BytesIO(png)).width <= style.PHONE_MAX_WIDTH * style.DPI
+    assert 9 / 72 * style.DPI * min(1.0, COLUMN_PX / width) >= 9
+    assert np.array_equal(draw()[0], pixels)
+    monkeypatch.setenv(BOOK_OUTPUTS, "0")
+    assert static._phone_png(pixels) is None
