@@ -164,7 +164,7 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
         every round.
     """
     t0 = time.perf_counter()
-    kind = choice("cooling", cooling if isinstance(cooling, str) else getattr(cooling, "kind", None), COOLINGS)
+    kind = choice("cooling", cooling if isinstance(cooling, str) else str(getattr(cooling, "kind", "")), COOLINGS)
     topologies = tuple(choice("topologies", t, TOPOLOGIES) for t in topologies)
     if not topologies:
         raise ValueError("topologies must name at least one topology")

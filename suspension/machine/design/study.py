@@ -19,7 +19,7 @@ from ..thermal import COOLINGS
 from .optimise import Front, optimise
 from .parameters import Design
 from .rating import prototype_rated
-from .refine import refine_cooling
+from .refine import Refined, refine_cooling
 from .verify import demag_margin, verify
 
 LIGHT = {"pop_size": 24, "generations": 20}
@@ -39,7 +39,7 @@ def _passed(d: Design) -> bool:
     return bool(d.feasible and d.demag_margin is not None and d.demag_margin >= 0)
 
 
-def _refined(key: tuple, seeds: dict, seed: int):
+def _refined(key: tuple, seeds: dict, seed: int) -> Refined | None:
     """:func:`~.refine.refine_cooling` of one (topology, cooling), ``None`` where it finds no corrected design."""
     try:
         return refine_cooling(key[1], topologies=(key[0],), seeds=seeds, seed=seed)
@@ -71,19 +71,19 @@ def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["ge
     t_opt = time.perf_counter() - t0
     t1 = time.perf_counter()
     best: dict[str, Design] = {}
-    refined: dict[str, dict] = {}
+    refined: dict[str, list[dict]] = {}
     if verify_fea:
         # every topology refined and corrected on its own (the FEA correction differs between topologies), the
         # lightest that keeps its limits and its demagnetisation margin taken
         args = {k: {k[0]: [d.x for d in fronts[k].designs]} for k in keys}
         if workers > 1:
             with ProcessPoolExecutor(max_workers=int(workers)) as pool:
-                futures = {k: pool.submit(_refined, k, args[k], seed) for k in keys}
-                found = {k: f.result() for k, f in futures.items()}
+                pending = {k: pool.submit(_refined, k, args[k], seed) for k in keys}
+                found = {k: f.result() for k, f in pending.items()}
         else:
             found = {k: _refined(k, args[k], seed) for k in keys}
         for c in COOLINGS:
-            candidates = [found[(t, c)] for t in TOPOLOGIES if found[(t, c)] is not None]
+            candidates = [r for r in (found[(t, c)] for t in TOPOLOGIES) if r is not None]
             refined[c] = [dict(r.as_dict(), topology=r.design.topology, total_mass=r.design.total_mass,
                                x=list(r.design.x), feasible=r.design.feasible, demag_margin=r.design.demag_margin,
                                passed=_passed(r.design)) for r in candidates]

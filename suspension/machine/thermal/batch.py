@@ -398,8 +398,9 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
     net, nodes, ports, _ = _network(geometry, bool(np.all(geometry.rod_radius == 0)),
                                     cooling.contact_gap if water else 0.0)
     # a given coolant flow warms along the channel: the side sees inlet + Q/(2 ρ c_p V̇), Q the heat it carries
-    flow = water and cooling.coolant_flow is not None
-    warming = 1.0 / (mat.WATER_DENSITY * mat.WATER_HEAT * cooling.coolant_flow) if flow else 0.0
+    flow_rate = cooling.coolant_flow if water else None
+    flow = flow_rate is not None
+    warming = 0.0 if flow_rate is None else 1.0 / (mat.WATER_DENSITY * mat.WATER_HEAT * flow_rate)
     # interior nodes first, the two ports (outer surface, cap) last
     order = np.concatenate([np.setdiff1d(np.arange(net.n), ports), ports])
     position = np.argsort(order)
