@@ -17,6 +17,17 @@ from sphinx.util.nodes import make_refnode
 def _candidates(objects, name: str, module: str | None) -> list[str]:
     if name in objects:
         return [name]
+    # a name re-exported by a package (``suspension.machine.design.Design``) is documented in the module that
+    # defines it (``suspension.machine.design.parameters.Design``): the longest package prefix that leaves one
+    # object below it ending with the rest of the name
+    parts = name.split(".")
+    for k in range(len(parts) - 1, 0, -1):
+        head, tail = ".".join(parts[:k]), ".".join(parts[k:])
+        below = [full for full in objects if full.startswith(head + ".") and full.endswith("." + tail)]
+        if len(below) == 1:
+            return below
+        if below:
+            break
     matches = [full for full in objects if full.endswith("." + name)]
     if len(matches) > 1 and module:
         # the nearest: same module, then same subpackage

@@ -101,7 +101,7 @@ def ratings(design: Design, ambient: float = AMBIENT) -> dict[str, Design]:
 
 
 EMISSIVITIES = (0.9, 0.5, 0.2)
-"""Surface emissivities of the sensitivity of the rating: a painted or anodised skin (0.9, the default of
+"""Surface emissivities of the sensitivity of the rating — a painted or anodised skin (0.9, the default of
 :class:`~suspension.machine.thermal.Cooling`, incropera2007 Table A.11), a weathered or oxidised metal (0.5) and
 a bare, lightly oxidised aluminium or steel skin (0.2) — *design* values spanning what a strut may have."""
 
@@ -153,7 +153,7 @@ def prototype_fea_rating(magnet: str | None = "N35", cooling: str = "natural", a
 
 
 CONTACT_GAPS = (0.0, 1e-5, 2e-5, 3e-5)
-"""Equivalent still-air gaps of the armature–jacket contact, m: perfect contact, then 0.01–0.03 mm (*design*
+"""Equivalent still-air gaps of the armature–jacket contact in m — perfect contact, then 0.01–0.03 mm (*design*
 values: a shrink fit leaves micrometres, a slip fit with a bonding compound a few hundredths of a millimetre)."""
 COOLER_MASS_PER_KW = 1.5
 """kg of pump, radiator and coolant per kW rejected (*design*, an assumed figure for a small automotive loop: a

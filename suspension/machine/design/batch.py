@@ -340,8 +340,8 @@ def evaluate_many(topology: str, cooling: str | Cooling, X, force: float = FORCE
         One of :data:`~suspension.machine.design_topology.TOPOLOGIES`.
     cooling : str or Cooling
         One of :data:`~suspension.machine.thermal.COOLINGS` or a :class:`~suspension.machine.thermal.Cooling`.
-    X : array_like, shape (N, 6)
-        Design vectors ``[r_1 (m), t_c (m), τ (m), poles, p_1, p_2]`` within
+    X : array_like
+        N design vectors, shape (N, 6), ``[r_1 (m), t_c (m), τ (m), poles, p_1, p_2]`` within
         :data:`~suspension.machine.design.BOUNDS` (the pole count is rounded).
     force : float
         Continuous (RMS) force, N.

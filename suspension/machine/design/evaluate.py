@@ -93,7 +93,8 @@ def evaluate(topology: str, cooling: str | Cooling, x, force: float = FORCE, amb
              speed: float = PEAK_SPEED, armature_radius: float | None = None) -> Design:
     """Size and thermally check one design vector ``x`` (see :data:`BOUNDS`) for ``force`` (N) at ``ambient`` (°C).
 
-    ``force_scale`` divides the analytical force per ampere-turn (the FEA correction of :func:`verify`);
+    ``force_scale`` divides the analytical force per ampere-turn (the FEA correction of
+    :func:`~suspension.machine.design.verify.verify` and :func:`~suspension.machine.design.refine.refine_cooling`);
     ``speed`` (m/s) bounds the armature's iron loss (:func:`~suspension.machine.thermal.iron_loss_bound`);
     ``armature_radius`` (m) replaces the wall sized for :data:`ARMATURE_FLUX_DENSITY` (the prototype's is given).
     The magnet remanence is taken at the magnet's computed temperature (two fixed-point passes). A water

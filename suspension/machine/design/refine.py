@@ -36,8 +36,8 @@ from .search import pattern_search, search_designs
 from .verify import demag_margin, fea_force
 
 FORCE_TOLERANCE = 0.005
-"""Largest relative deviation of the refined design's FEA force from the duty (design choice: 0.5 %, five times
-tighter than the FEA's own mesh convergence is needed for, well above its solver tolerance)."""
+"""Largest relative deviation of the refined design's FEA force from the duty's force (a *design* choice of
+0.5 %, well above the FEA solver's own tolerance)."""
 MAX_ROUNDS = 6
 """Refine-and-correct rounds before :func:`refine_cooling` gives up (it raises a ``ValueError``)."""
 
