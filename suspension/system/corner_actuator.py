@@ -12,7 +12,7 @@ whole number that meets the bus at the design force and Table IV's peak speed (1
 winding at its rated temperature, so ``K_Φ = N k₁`` and ``R = N² r₁``. The prototype keeps its own 34
 turns (paper Table VI).
 
-The demagnetisation margin is the FEA margin of :func:`suspension.machine.design.demag_margin` (at twice
+The demagnetisation margin is the FEA margin of :func:`suspension.machine.design.verify.demag_margin` (at twice
 the verified design current, at the temperature of its verification), shifted to another magnet
 temperature by the change of the grade's knee field (*predicted*, first order in temperature).
 """
