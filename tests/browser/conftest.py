@@ -133,25 +133,15 @@ def voila_url(tmp_path_factory):
 
 
 KNOWN_DEFECTS = {
-    # Chapter 6 (issue 24, owned with the chapter's other changes): its printed tables still scroll at
-    # 390 px (they become cards when its cells show them with suspension.report.tables.frame_table) and
-    # it still shows raw glue calls.
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/06-cooling.html-wide]":
-        "chapter 6 shows 15 raw glue calls",
+    # Issue 24, the explorers' number tables (suspension.views.static .hb-numbers, and the HTML table of
+    # views.cooling_widgets.duty_static) are not yet cards on a phone.
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/06-cooling.html-phone]":
-        "chapter 6 shows raw glue calls and a table wider than 390 px",
-    # Issue 24, figures on a phone: the phone image (4 in wide, same fonts) of a figure whose legend is laid out
-    # in several columns, or whose title is long, stays as wide as that text (650-875 px), so its text is
-    # shrunk below 9 px again; chapter 1's live views were built before they had a phone image.
+        "the duty explorer's table of numbers (operating point, RMS force, J, copper loss) runs off a 390 px phone",
+    # Chapter 1's phone images were measured at 7.2-7.7 px in a build that took chapter 1 from the execution
+    # cache, made before legends were laid out in one column for the phone; a fresh execution draws them 400 px
+    # wide (tests/views/test_phone_figures_fit_a_phone_column.py), so a clean build is expected to pass.
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/01-requirements.html-phone]":
-        "10 figures of chapter 1 show text below 9 px at 390 px (min 6.5 px: wide legends and titles, live views)",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/02-magnetic-design.html-phone]":
-        "one explorer image of chapter 2 shows text at 8.2 px at 390 px",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/04-experiments.html-phone]":
-        "3 figures of chapter 4 show text below 9 px at 390 px (min 6.1 px: wide legends and titles)",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/05-comfort.html-phone]":
-        "3 figures of chapter 5 show text below 9 px at 390 px (min 5.7 px: wide legends and titles)",
-    # the explorers' number tables (suspension.views.static, .hb-numbers) are not yet cards on a phone
+        "chapter 1's figures measured below 9 px at 390 px in a build from a stale execution cache",
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/07-control.html-phone]":
         "the control explorer's table of numbers runs off a 390 px phone",
     "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/08-corner.html-phone]":

@@ -135,21 +135,27 @@ def test_equations_fit_a_320_px_phone(chromium, site_url):
 
 
 def test_scroll_boxes_show_a_cue(chromium, site_url):
-    """A box that scrolls sideways (an equation or output wider than the phone) shows the cue: the
-    handbook.js class hb-scrolls, drawn as a shadow at the edge that hides content."""
+    """On a phone, printed text wider than the column wraps its lines (the handbook.js class hb-wrap) rather
+    than scroll, and what cannot wrap — a vector drawing kept at its size — scrolls in its box with the cue:
+    the class hb-scrolls, drawn as a shadow at the edge that hides content."""
     page = Page(chromium, *WIDTHS["phone"])
     pg = page.page
     try:
         _open(pg, f"{site_url}/{CHAPTERS[0]}")
         pg.evaluate("""() => { const p = document.createElement('pre'); p.id = 'hb-wide-test';
-            p.textContent = 'x'.repeat(400); document.querySelector('article .cell_output').appendChild(p);
+            p.textContent = 'x '.repeat(300); document.querySelector('article .cell_output').appendChild(p);
+            const box = document.createElement('div'); box.id = 'hb-wide-box';
+            const img = document.createElement('img'); img.src = '../_static/images/logo_binder.svg';
+            img.style.cssText = 'width: 900px; max-width: none; height: 20px';
+            box.appendChild(img); document.querySelector('article.bd-article').appendChild(box);
             window.dispatchEvent(new Event('resize')); }""")
-        pg.wait_for_timeout(500)
-        cls = pg.evaluate("() => { const p = document.getElementById('hb-wide-test'); "
-                          "return (p.closest('.hb-scrolls') || {}).className || ''; }")
+        pg.wait_for_timeout(800)
+        pre = pg.evaluate("() => { const p = document.getElementById('hb-wide-test'); "
+                          "return {cls: p.className, over: p.scrollWidth - p.clientWidth}; }")
+        assert "hb-wrap" in pre["cls"] and pre["over"] <= 1, pre
+        cls = pg.evaluate("() => document.getElementById('hb-wide-box').className")
         assert "hb-scrolls" in cls
-        shadow = pg.evaluate("() => getComputedStyle(document.getElementById('hb-wide-test')"
-                             ".closest('.hb-scrolls')).backgroundImage")
+        shadow = pg.evaluate("() => getComputedStyle(document.getElementById('hb-wide-box')).backgroundImage")
         assert "gradient" in shadow
     finally:
         page.close()

@@ -68,7 +68,8 @@ def test_title_page_names_the_book(pdf):
 
     cfg = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))
     first = _norm(pdf.pages[0].extract_text())
-    assert _norm(cfg["title"]) in first
+    # the title may wrap at its dash, and the PDF's text then joins the lines without a space
+    assert _norm(cfg["title"]).replace(" ", "") in first.replace(" ", "")
     assert _norm(cfg["author"]) in first
     assert __version__ in first
     assert re.search(r"20\d\d-\d\d-\d\d", first)
