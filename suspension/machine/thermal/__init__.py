@@ -29,20 +29,25 @@ integrates ``C dT/dt = -G T + P`` by matrix exponentials over steps in which the
 updated, after condensing the mass-less face nodes; :func:`time_constants` are the eigenvalues of
 that system.
 
-One module per job: :mod:`.network` (geometry, cooling, surface coefficients, assembly, losses), :mod:`.steady`
-(the steady state), :mod:`.transient` (time constants and transients) and :mod:`.batch` (the steady state of
-arrays of designs, :func:`steady_state_many`); every public name is re-exported here.
+One module per job: :mod:`.network` (geometry, cooling, surface coefficients, losses and the one builder of the
+network, :func:`assemble`, which stacks the matrices of ``N`` designs; one design is the case ``N = 1``),
+:mod:`.steady` (the steady state of one design), :mod:`.transient` (time constants and transients) and
+:mod:`.batch` (the steady state of arrays of designs, :func:`steady_state_many`); every public name is
+re-exported here.
 """
 
-from .batch import BatchGeometry, BatchState, steady_state_many
+from .batch import BatchState, steady_state_many
 from .network import (
     COOLANT_RISE,
     COOLING_PRESETS,
     COOLINGS,
     IRON_LOSS_REFERENCE,
     PARTS,
+    BatchGeometry,
     Cooling,
+    Network,
     ThermalGeometry,
+    assemble,
     copper_loss_at,
     geometry_from_design,
     iron_loss_bound,
@@ -56,8 +61,9 @@ from .transient import MAX_TRANSIENT_STEPS, Transient, time_constants, transient
 
 __all__ = [
     "COOLANT_RISE", "COOLING_PRESETS", "COOLINGS", "IRON_LOSS_REFERENCE", "PARTS", "Cooling", "ThermalGeometry",
+    "BatchGeometry", "Network", "assemble",
     "copper_loss_at", "geometry_from_design", "iron_loss_bound", "shell_resistances", "solve_network",
     "surface_coefficients", "with_cooling",
-    "ThermalRunaway", "ThermalState", "steady_state", "BatchGeometry", "BatchState", "steady_state_many",
+    "ThermalRunaway", "ThermalState", "steady_state", "BatchState", "steady_state_many",
     "MAX_TRANSIENT_STEPS", "Transient", "time_constants", "transient",
 ]

@@ -1,9 +1,10 @@
 """The actuator's steady thermal network over arrays of designs (SI units; temperatures in °C).
 
-The same network as :func:`suspension.machine.thermal.steady_state` (half model, T-equivalent shells of
-Mellor, Roberts and Turner 1991, end caps, surface coefficients of :mod:`~suspension.machine.thermal_materials`), assembled for
-``N`` designs at once as stacked conductance matrices ``G`` (``N × n × n``) and solved with NumPy's batched
-``np.linalg.solve``.
+The network of :func:`~suspension.machine.thermal.network.assemble` (the one builder, which the per-design
+:func:`suspension.machine.thermal.steady_state` uses with ``N = 1``: half model, T-equivalent shells of Mellor,
+Roberts and Turner 1991, end caps), as stacked conductance matrices ``G`` (``N × n × n``) solved with NumPy's
+batched ``np.linalg.solve``, with the surface coefficients of :mod:`~suspension.machine.thermal_materials` evaluated
+over arrays.
 
 **Reduction to two ports.** Only two conductances of the network depend on temperature: the outer side
 surface ``g_s = (h_side + h_rad) A_side`` and the end cap ``g_c = (h_cap + h_cap,rad) A_cap``. With the
@@ -36,72 +37,12 @@ import numpy as np
 from ..._validate import choice, finite, non_negative
 from .. import thermal_materials as mat
 from ..sizing import COPPER_TEMPERATURE_COEFFICIENT
-from .network import COOLANT_RISE, COOLING_PRESETS, COOLINGS, Cooling, ThermalGeometry, with_cooling
+from .network import COOLANT_RISE, COOLING_PRESETS, COOLINGS, BatchGeometry, Cooling, assemble
 
 LIMIT = 400.0
 """Highest winding temperature of a steady state, °C (the per-design network's range, below the air table's 427 °C)."""
 _AIR_TOP = 426.85
 """Top of the air-property table (700 K), °C: correlations are evaluated at most there."""
-_K_AIR = mat.air(40.0).k
-"""Still air in the clearance and the stroke gap, W/(m K) at 40 °C (as the per-design network)."""
-
-
-@dataclass(frozen=True)
-class BatchGeometry:
-    """Geometry of ``N`` actuators for the network (arrays of shape ``(N,)``, m, W/(m K)).
-
-    Field names and meanings are those of :class:`~suspension.machine.thermal.ThermalGeometry`;
-    ``winding_outer`` is ``bore_radius - liner``. Materials are the per-design defaults (laminated armature,
-    aluminium housing and caps, resin, aramid liner). ``rod_radius`` is 0 for a solid mover.
-    """
-
-    mover_radius: np.ndarray
-    winding_inner: np.ndarray
-    winding_outer: np.ndarray
-    bore_radius: np.ndarray
-    armature_radius: np.ndarray
-    housing_thickness: float
-    active_length: np.ndarray
-    mover_length: np.ndarray
-    end_length: float
-    fill_factor: float
-    rod_radius: np.ndarray
-    mover_k_radial: np.ndarray
-    mover_k_axial: np.ndarray
-
-    @classmethod
-    def of(cls, geometries, cooling: Cooling | str | None = None) -> BatchGeometry:
-        """The batch of a sequence of :class:`~suspension.machine.thermal.ThermalGeometry` with the default
-        materials and common ``housing_thickness``, ``end_length`` and ``fill_factor`` (a water ``cooling``
-        adds its jacket, as :func:`~suspension.machine.thermal.with_cooling`)."""
-        gs = list(geometries)
-        if not gs or not all(isinstance(g, ThermalGeometry) for g in gs):
-            raise ValueError("geometries must be a non-empty sequence of ThermalGeometry")
-        if cooling is not None:
-            cool = COOLING_PRESETS[choice("cooling", cooling, COOLINGS)] if isinstance(cooling, str) else cooling
-            gs = [with_cooling(g, cool) for g in gs]
-        ref = ThermalGeometry(1.0, 1.0, 3.0, 4.0, 1.0, 1.0)
-        for name in ("lamination", "housing", "cap", "resin", "liner_material"):
-            if any(getattr(g, name) != getattr(ref, name) for g in gs):
-                raise ValueError(f"geometries must use the default {name} material")
-        for name in ("housing_thickness", "end_length", "fill_factor"):
-            if len({getattr(g, name) for g in gs}) != 1:
-                raise ValueError(f"geometries must share one {name}")
-        col = lambda name: np.array([getattr(g, name) for g in gs], dtype=float)  # noqa: E731
-        return cls(mover_radius=col("mover_radius"), winding_inner=col("winding_inner"),
-                   winding_outer=col("winding_outer"), bore_radius=col("bore_radius"),
-                   armature_radius=col("armature_radius"), housing_thickness=gs[0].housing_thickness,
-                   active_length=col("active_length"), mover_length=col("mover_length"), end_length=gs[0].end_length,
-                   fill_factor=gs[0].fill_factor, rod_radius=col("rod_radius"), mover_k_radial=col("mover_k_radial"),
-                   mover_k_axial=col("mover_k_axial"))
-
-    @property
-    def outer_radius(self) -> np.ndarray:
-        return self.armature_radius + self.housing_thickness
-
-    @property
-    def length(self) -> np.ndarray:
-        return self.active_length + 2 * self.end_length
 
 
 @dataclass(frozen=True)
@@ -125,104 +66,6 @@ class BatchState:
     out_of_range: np.ndarray
     converged: np.ndarray
     iterations: np.ndarray
-
-
-def shell_resistances(r_in, r_out, k, length):
-    """Radial T-equivalent of cylindrical shells with uniform generation, K/W (Mellor et al. 1991).
-
-    ``R_o = [1 - 2 r_i² ln(r_o/r_i)/(r_o² - r_i²)]/(4πkℓ)``, ``R_i = [2 r_o² ln(r_o/r_i)/(r_o² - r_i²) - 1]/(4πkℓ)``,
-    ``R_m = -[r_o² + r_i² - 4 r_o² r_i² ln(r_o/r_i)/(r_o² - r_i²)]/(8πkℓ(r_o² - r_i²))``; a solid cylinder
-    (``r_i = 0``) has ``R_o = 1/(4πkℓ)``, ``R_m = -R_o/2`` and no inner face. Arrays broadcast; m, W/(m K).
-    Returns ``(R_o, R_i, R_m)`` (``R_i`` is ``None`` for a solid cylinder).
-    """
-    c = 1.0 / (4 * math.pi * k * length)
-    if np.all(np.asarray(r_in) == 0):
-        return c, None, -c / 2
-    a2, b2 = r_in ** 2, r_out ** 2
-    d = b2 - a2
-    q = np.log(r_out / r_in) / d                         # ln(r_o/r_i)/(r_o² - r_i²)
-    return c * (1 - 2 * a2 * q), c * (2 * b2 * q - 1), -0.5 * c * (b2 + a2 - 4 * b2 * a2 * q) / d
-
-
-class _Net:
-    """Nodes and conductances (``(N,)`` arrays) of the network, assembled into ``(N, n, n)``."""
-
-    def __init__(self) -> None:
-        self.n = 0
-        self.edges: list = []
-
-    def node(self) -> int:
-        self.n += 1
-        return self.n - 1
-
-    def link(self, i: int, j: int, resistance) -> None:
-        self.edges.append((i, j, 1.0 / resistance))
-
-    def element(self, r_in, r_out, k_r, k_z, half, solid: bool) -> dict:
-        """One cylindrical part of half length ``half``: mean, radial-junction, outer, [inner], axial, end nodes."""
-        m, j = self.node(), self.node()
-        ro, ri, r3 = shell_resistances(0.0 if solid else r_in, r_out, k_r, half)
-        self.link(m, j, r3)
-        outer = self.node()
-        self.link(j, outer, ro)
-        nodes = {"mean": m, "outer": outer}
-        if not solid:
-            nodes["inner"] = self.node()
-            self.link(j, nodes["inner"], ri)
-        area = math.pi * (r_out ** 2 - r_in ** 2)
-        x = self.node()
-        self.link(m, x, -half / (6 * k_z * area))
-        nodes["end"] = self.node()
-        self.link(x, nodes["end"], half / (2 * k_z * area))
-        nodes["end_area"] = area
-        return nodes
-
-    def matrix(self, size: int, position: np.ndarray) -> np.ndarray:
-        """``(size, n, n)`` conductance matrices, node ``k`` at row and column ``position[k]``."""
-        G = np.zeros((size, self.n, self.n))
-        for i, j, g in self.edges:
-            i, j = position[i], position[j]
-            G[:, i, i] += g
-            G[:, j, j] += g
-            G[:, i, j] -= g
-            G[:, j, i] -= g
-        return G
-
-
-def _network(g: BatchGeometry, solid_mover: bool, contact_gap: float = 0.0):
-    """The network without its two surface conductances, and the nodes of interest (``contact_gap``, m: the
-    armature–housing contact as an equivalent still-air gap, 0 for a shrink fit)."""
-    net = _Net()
-    hl, hm = g.active_length / 2, g.mover_length / 2
-    kw = mat.winding_conductivity(g.fill_factor, mat.COPPER.k, mat.RESIN.k)
-    mover = net.element(g.rod_radius, g.mover_radius, g.mover_k_radial, g.mover_k_axial, hm, solid_mover)
-    wind = net.element(g.winding_inner, g.winding_outer, kw, kw, hl, False)
-    lam = mat.LAMINATION.k
-    arm = net.element(g.bore_radius, g.armature_radius, lam, lam, hl, False)
-    parts = [wind, arm]
-    # clearance (still air over the mover's length) and liner: ln(r_o/r_i)/(2π k ℓ)
-    net.link(mover["outer"], wind["inner"], np.log(g.winding_inner / g.mover_radius) / (2 * math.pi * _K_AIR * hm))
-    net.link(wind["outer"], arm["inner"],
-             np.log(g.bore_radius / g.winding_outer) / (2 * math.pi * mat.LINER.k * hl))
-    outer = arm["outer"]
-    if g.housing_thickness > 0:
-        al = mat.ALUMINIUM.k
-        hous = net.element(g.armature_radius, g.outer_radius, al, al, hl, False)
-        # the armature-jacket contact: a still-air gap 2π r_3 ℓ k_air/δ, or (δ = 0) shrink-fitted, 1e6 W/K
-        contact = 2 * math.pi * g.armature_radius * hl * _K_AIR / contact_gap if contact_gap > 0 else \
-            np.full(hl.shape, 1e6)
-        net.edges.append((arm["outer"], hous["inner"], contact))
-        parts.append(hous)
-        outer = hous["outer"]
-    cap = net.node()
-    for p in parts:
-        net.link(p["end"], cap, g.end_length / (2 * mat.ALUMINIUM.k * p["end_area"]))
-    net.link(mover["end"], cap, np.maximum(hl - hm, 1e-3) / (_K_AIR * mover["end_area"]))
-    ro = g.outer_radius
-    areas = (2 * math.pi * ro * hl, 2 * math.pi * ro * g.end_length + math.pi * ro ** 2)
-    nodes = {"winding": wind["mean"], "winding inner": wind["inner"], "winding outer": wind["outer"],
-             "winding end": wind["end"], "mover": mover["mean"], "armature": arm["mean"]}
-    return net, nodes, (outer, cap), areas
 
 
 def _air_table() -> tuple[np.ndarray, ...]:
@@ -395,8 +238,14 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
         raise ValueError("geometry.housing_thickness must hold the water jacket (cooling.jacket_thickness)")
 
     water = cooling.kind == "water"
-    net, nodes, ports, _ = _network(geometry, bool(np.all(geometry.rod_radius == 0)),
-                                    cooling.contact_gap if water else 0.0)
+    net = assemble(geometry, cooling.contact_gap if water else 0.0)
+    if net.cap is None:
+        raise ValueError("geometry.end_length must be positive for the batched network (its cap is a port)")
+    wind = net.parts["winding"]
+    nodes = {"winding": wind["mean"], "winding inner": wind["inner"], "winding outer": wind["outer"],
+             "winding end": wind["end"], "mover": net.parts["mover"]["mean"],
+             "armature": net.parts["armature"]["mean"]}
+    ports = np.array([net.outer, net.cap])
     # a given coolant flow warms along the channel: the side sees inlet + Q/(2 ρ c_p V̇), Q the heat it carries
     flow_rate = cooling.coolant_flow if water else None
     flow = flow_rate is not None
@@ -405,7 +254,7 @@ def steady_state_many(geometry: BatchGeometry, cooling: Cooling | str, copper_lo
     order = np.concatenate([np.setdiff1d(np.arange(net.n), ports), ports])
     position = np.argsort(order)
     m = net.n - 2
-    G = net.matrix(n_designs, position)
+    G = net.conductance(position)
     b = np.zeros((n_designs, net.n))
     a = COPPER_TEMPERATURE_COEFFICIENT
     p_half = 0.5 * P / (1 + a * (Tref - 20))          # half model: P(T) = p (1 + a (T - 20))
@@ -507,7 +356,7 @@ def _hot_spot(g: BatchGeometry, t_read: np.ndarray, loss: np.ndarray, sink: np.n
     radial = np.maximum(np.maximum(t_read[:, 1], t_read[:, 2]), tm)
     ell = g.active_length / 2
     area = math.pi * (g.winding_outer ** 2 - g.winding_inner ** 2)
-    kA = mat.winding_conductivity(g.fill_factor, mat.COPPER.k, mat.RESIN.k) * area
+    kA = mat.winding_conductivity(g.fill_factor, mat.COPPER.k, g.resin.k) * area
     with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
         q_ax = (tm - te) / (ell / (3 * kA))
         q_rad = np.maximum(0.5 * loss - q_ax, 1e-12)

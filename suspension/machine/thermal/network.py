@@ -7,7 +7,7 @@ surface coefficients; :mod:`.steady` iterates them to the steady state and :mod:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -229,135 +229,267 @@ def surface_coefficients(geometry: ThermalGeometry, cooling: Cooling, surface: f
 
 # ------------------------------------------------------------------ network assembly
 
+@dataclass(frozen=True)
+class BatchGeometry:
+    """Geometry of ``N`` actuators for the network (arrays of shape ``(N,)``, m, W/(m K), J/(m³ K)).
+
+    Field names and meanings are those of :class:`ThermalGeometry`; ``winding_outer`` is ``bore_radius - liner``.
+    ``housing_thickness``, ``end_length``, ``fill_factor`` and the materials are common to the batch;
+    ``rod_radius`` is 0 for every design (solid movers) or for none. :func:`assemble` builds the network of
+    the batch; a single :class:`ThermalGeometry` is the batch of one (:meth:`of`).
+    """
+
+    mover_radius: np.ndarray
+    winding_inner: np.ndarray
+    winding_outer: np.ndarray
+    bore_radius: np.ndarray
+    armature_radius: np.ndarray
+    housing_thickness: float
+    active_length: np.ndarray
+    mover_length: np.ndarray
+    end_length: float
+    fill_factor: float
+    rod_radius: np.ndarray
+    mover_k_radial: np.ndarray
+    mover_k_axial: np.ndarray
+    mover_heat: Any = 3.5e6
+    lamination: mat.Material = mat.LAMINATION
+    housing: mat.Material = mat.ALUMINIUM
+    cap: mat.Material = mat.ALUMINIUM
+    resin: mat.Material = mat.RESIN
+    liner_material: mat.Material = mat.LINER
+
+    @classmethod
+    def of(cls, geometries, cooling: Cooling | str | None = None) -> BatchGeometry:
+        """The batch of a sequence of :class:`ThermalGeometry` sharing ``housing_thickness``, ``end_length``,
+        ``fill_factor`` and the materials (a water ``cooling`` adds its jacket, as :func:`with_cooling`)."""
+        gs = list(geometries)
+        if not gs or not all(isinstance(g, ThermalGeometry) for g in gs):
+            raise ValueError("geometries must be a non-empty sequence of ThermalGeometry")
+        if cooling is not None:
+            cool = COOLING_PRESETS[choice("cooling", cooling, COOLINGS)] if isinstance(cooling, str) else cooling
+            gs = [with_cooling(g, cool) for g in gs]
+        for name in ("housing_thickness", "end_length", "fill_factor", "lamination", "housing", "cap", "resin",
+                     "liner_material"):
+            if len({getattr(g, name) for g in gs}) != 1:
+                raise ValueError(f"geometries must share one {name}")
+        if len({g.rod_radius == 0 for g in gs}) != 1:
+            raise ValueError("geometries must all have a solid mover (rod_radius 0) or none")
+        col = lambda name: np.array([getattr(g, name) for g in gs], dtype=float)  # noqa: E731
+        g0 = gs[0]
+        return cls(mover_radius=col("mover_radius"), winding_inner=col("winding_inner"),
+                   winding_outer=col("winding_outer"), bore_radius=col("bore_radius"),
+                   armature_radius=col("armature_radius"), housing_thickness=g0.housing_thickness,
+                   active_length=col("active_length"), mover_length=col("mover_length"), end_length=g0.end_length,
+                   fill_factor=g0.fill_factor, rod_radius=col("rod_radius"), mover_k_radial=col("mover_k_radial"),
+                   mover_k_axial=col("mover_k_axial"), mover_heat=col("mover_heat"), lamination=g0.lamination,
+                   housing=g0.housing, cap=g0.cap, resin=g0.resin, liner_material=g0.liner_material)
+
+    @property
+    def outer_radius(self) -> np.ndarray:
+        """Radius of the outer surface (housing or armature), m."""
+        return self.armature_radius + self.housing_thickness
+
+    @property
+    def length(self) -> np.ndarray:
+        """Overall length of the fixed part, m."""
+        return self.active_length + 2 * self.end_length
+
+
+def _shell(r_in, r_out, k, length, solid: bool):
+    """:func:`shell_resistances` over arrays (no checks): ``(R_outer, R_inner, R_mean)``, ``R_inner`` ``inf`` when
+    ``solid``."""
+    c = 1.0 / (4 * math.pi * k * length)
+    if solid:
+        return c, math.inf, -c / 2
+    a2, b2 = r_in ** 2, r_out ** 2
+    d = b2 - a2
+    q = np.log(r_out / r_in) / d                         # ln(r_o/r_i)/(r_o² - r_i²)
+    return c * (1 - 2 * a2 * q), c * (2 * b2 * q - 1), -0.5 * c * (b2 + a2 - 4 * b2 * a2 * q) / d
+
+
 def shell_resistances(r_in: float, r_out: float, k: float, length: float) -> tuple[float, float, float]:
     """Radial T-equivalent of a cylindrical shell with uniform generation, K/W (Mellor et al. 1991).
 
     Returns ``(R_outer, R_inner, R_mean)``: from the junction to the outer face, to the inner face, and
-    (negative) from the junction to the mean-temperature node. ``r_in = 0`` is a solid cylinder (its inner
-    resistance is then infinite and returned as ``math.inf``).
+    (negative) from the junction to the mean-temperature node, ``R_o = [1 - 2 r_i² ln(r_o/r_i)/(r_o² - r_i²)]/(4πkℓ)``,
+    ``R_i = [2 r_o² ln(r_o/r_i)/(r_o² - r_i²) - 1]/(4πkℓ)``,
+    ``R_m = -[r_o² + r_i² - 4 r_o² r_i² ln(r_o/r_i)/(r_o² - r_i²)]/(8πkℓ(r_o² - r_i²))`` (radii m, ``k`` W/(m K),
+    ``length`` m). ``r_in = 0`` is a solid cylinder: ``R_o = 1/(4πkℓ)``, ``R_m = -R_o/2`` and the inner resistance
+    infinite (returned as ``math.inf``).
     """
     ro, k, L = positive("r_out", r_out), positive("k", k), positive("length", length)
     ri = non_negative("r_in", r_in)
     if ri >= ro:
         raise ValueError(f"r_in ({ri}) must be below r_out ({ro})")
-    c = 1.0 / (4 * math.pi * k * L)
-    if ri == 0:
-        return c, math.inf, -c / 2
-    lg = math.log(ro / ri)
-    d = ro ** 2 - ri ** 2
-    r_outer = c * (1 - 2 * ri ** 2 * lg / d)
-    r_inner = c * (2 * ro ** 2 * lg / d - 1)
-    r_mean = -(ro ** 2 + ri ** 2 - 4 * ro ** 2 * ri ** 2 * lg / d) / (8 * math.pi * k * L * d)
-    return r_outer, r_inner, r_mean
+    return tuple(float(v) for v in _shell(ri, ro, k, L, ri == 0))  # type: ignore[return-value]
 
 
-@dataclass
-class _Net:
-    names: list = field(default_factory=list)
-    cap: list = field(default_factory=list)
-    edges: list = field(default_factory=list)      # (i, j, G) ; j = -1 ambient, -2 side sink
-    loss: dict = field(default_factory=dict)
+class _Builder:
+    """Nodes, heat capacities and conductances (``(N,)`` arrays) of the network as it is assembled."""
 
-    def node(self, name: str, capacity: float = 0.0) -> int:
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self.names: list[str] = []
+        self.capacity: list = []
+        self.edges: list = []
+
+    def node(self, name: str, capacity=0.0) -> int:
         self.names.append(name)
-        self.cap.append(capacity)
+        self.capacity.append(capacity)
         return len(self.names) - 1
 
-    def link(self, i: int, j: int, resistance: float) -> None:
-        if math.isfinite(resistance) and resistance != 0:
-            self.edges.append((i, j, 1.0 / resistance))
+    def link(self, i: int, j: int, resistance) -> None:
+        self.edges.append((i, j, 1.0 / resistance))
+
+    def element(self, name: str, r_in, r_out, k_r, k_z, half, heat, solid: bool) -> dict[str, Any]:
+        """One cylindrical part of half length ``half``: mean (carrying the loss and ``heat`` × volume of heat
+        capacity), radial-junction, outer, [inner], axial and cap-side end nodes."""
+        area = math.pi * (r_out ** 2 - r_in ** 2)
+        m = self.node(name, heat * area * half)
+        j = self.node(name + ":radial")
+        ro, ri, r3 = _shell(r_in, r_out, k_r, half, solid)
+        self.link(m, j, r3)
+        outer = self.node(name + ":outer")
+        self.link(j, outer, ro)
+        nodes: dict[str, Any] = {"mean": m, "outer": outer}
+        if not solid:
+            nodes["inner"] = self.node(name + ":inner")
+            self.link(j, nodes["inner"], ri)
+        x = self.node(name + ":axial")
+        self.link(m, x, -half / (6 * k_z * area))
+        nodes["end"] = self.node(name + ":end")
+        self.link(x, nodes["end"], half / (2 * k_z * area))
+        nodes["end_area"] = area
+        return nodes
 
 
-def _element(net: _Net, name: str, r_in: float, r_out: float, k_r: float, k_z: float, half: float,
-             heat: float) -> dict[str, Any]:
-    """Add one cylindrical part (half length ``half``) with its mean, inner, outer and cap-side face nodes."""
-    vol = math.pi * (r_out ** 2 - r_in ** 2) * half
-    m = net.node(name, heat * vol)
-    j = net.node(name + ":radial")
-    ro, ri, r3 = shell_resistances(r_in, r_out, k_r, half)
-    net.link(m, j, r3)
-    outer = net.node(name + ":outer")
-    net.link(j, outer, ro)
-    nodes: dict[str, Any] = {"mean": m, "outer": outer}
-    if r_in > 0:
-        inner = net.node(name + ":inner")
-        net.link(j, inner, ri)
-        nodes["inner"] = inner
-    area = math.pi * (r_out ** 2 - r_in ** 2)
-    x = net.node(name + ":axial")
-    net.link(m, x, -half / (6 * k_z * area))
-    face = net.node(name + ":end")
-    net.link(x, face, half / (2 * k_z * area))
-    nodes["end"] = face
-    nodes["end_area"] = area
-    return nodes
+@dataclass(frozen=True)
+class Network:
+    """The network of ``N`` designs without its surface conductances (W/K, J/K, m²).
+
+    ``names`` of the ``n`` nodes; ``edges`` the internal conductances ``(i, j, G)`` with ``G`` of shape ``(N,)``;
+    ``capacity`` ``(N, n)``; ``parts`` maps each part of :data:`PARTS` present to its node indices (``mean``,
+    ``outer``, ``inner``, ``end``); ``outer`` is the outer side surface's node, which exchanges with the side's
+    sink over ``side_area``; ``cap_faces`` the ``(node, area)`` pairs that exchange with the ambient at the cap
+    coefficient (the end cap over ``cap_area``, or without caps each part's end face).
+    """
+
+    names: tuple
+    edges: tuple
+    capacity: np.ndarray
+    parts: dict
+    outer: int
+    cap: int | None
+    side_area: np.ndarray
+    cap_area: np.ndarray
+    cap_faces: tuple
+
+    @property
+    def n(self) -> int:
+        return len(self.names)
+
+    def conductance(self, position=None) -> np.ndarray:
+        """``(N, n, n)`` conductance matrices of the internal edges, node ``k`` at row and column ``position[k]``."""
+        size = self.capacity.shape[0]
+        G = np.zeros((size, self.n, self.n))
+        for i, j, g in self.edges:
+            if position is not None:
+                i, j = position[i], position[j]
+            G[:, i, i] += g
+            G[:, j, j] += g
+            G[:, i, j] -= g
+            G[:, j, i] -= g
+        return G
 
 
-def _build(g: ThermalGeometry, coeff: dict[str, float], contact_gap: float = 0.0) -> tuple[_Net, dict]:
-    net = _Net()
+def assemble(g: BatchGeometry, contact_gap: float = 0.0) -> Network:
+    """The actuator's thermal network for the designs of ``g`` (the one builder of the network).
+
+    ``contact_gap`` (m) is the armature–housing contact as an equivalent still-air gap (0: shrink-fitted, a
+    negligible resistance). The surface conductances, which depend on the surface temperatures, are left out:
+    :func:`solve_network` (one design) and :func:`~suspension.machine.thermal.steady_state_many` (arrays) add them.
+    """
+    size = int(np.shape(g.mover_radius)[0])
+    solid = bool(np.all(np.asarray(g.rod_radius) == 0))
+    if not solid and np.any(np.asarray(g.rod_radius) == 0):
+        raise ValueError("geometry.rod_radius must be 0 for every design or for none")
+    net = _Builder(size)
     hl, hm = g.active_length / 2, g.mover_length / 2
-    kw = g.winding_conductivity
-    mover = _element(net, "mover", g.rod_radius, g.mover_radius, g.mover_k_radial, g.mover_k_axial, hm, g.mover_heat)
-    wind = _element(net, "winding", g.winding_inner, g.winding_outer, kw, kw, hl, mat.winding_volumetric_heat(g.fill_factor))
-    arm = _element(net, "armature", g.bore_radius, g.armature_radius, g.lamination.k, g.lamination.k, hl,
-                   g.lamination.volumetric_heat)
+    kw = mat.winding_conductivity(g.fill_factor, mat.COPPER.k, g.resin.k)
+    mover = net.element("mover", g.rod_radius, g.mover_radius, g.mover_k_radial, g.mover_k_axial, hm, g.mover_heat,
+                        solid)
+    wind = net.element("winding", g.winding_inner, g.winding_outer, kw, kw, hl,
+                       mat.winding_volumetric_heat(g.fill_factor), False)
+    lam = g.lamination
+    arm = net.element("armature", g.bore_radius, g.armature_radius, lam.k, lam.k, hl, lam.volumetric_heat, False)
     parts = {"mover": mover, "winding": wind, "armature": arm}
     k_air = mat.air(40.0).k
-    # clearance: still air over the mover's length
-    net.link(mover["outer"], wind["inner"], math.log(g.winding_inner / g.mover_radius) / (2 * math.pi * k_air * hm))
-    # liner
-    net.link(wind["outer"], arm["inner"], math.log(g.bore_radius / g.winding_outer) / (2 * math.pi * g.liner_material.k * hl))
+    # clearance (still air over the mover's length) and liner: ln(r_o/r_i)/(2π k ℓ)
+    net.link(mover["outer"], wind["inner"], np.log(g.winding_inner / g.mover_radius) / (2 * math.pi * k_air * hm))
+    net.link(wind["outer"], arm["inner"],
+             np.log(g.bore_radius / g.winding_outer) / (2 * math.pi * g.liner_material.k * hl))
     outer = arm["outer"]
+    ro = g.outer_radius
     if g.housing_thickness > 0:
-        hous = _element(net, "housing", g.armature_radius, g.outer_radius, g.housing.k, g.housing.k, hl,
-                        g.housing.volumetric_heat)
-        # the armature-jacket contact: an equivalent still-air gap, or (gap 0) shrink-fitted, a negligible resistance
-        contact = 2 * math.pi * g.armature_radius * hl * k_air / contact_gap if contact_gap > 0 else 1e6
+        hous = net.element("housing", g.armature_radius, ro, g.housing.k, g.housing.k, hl, g.housing.volumetric_heat,
+                           False)
+        # the armature-jacket contact: a still-air gap 2π r_3 ℓ k_air/δ, or (δ = 0) shrink-fitted, 1e6 W/K
+        contact = 2 * math.pi * g.armature_radius * hl * k_air / contact_gap if contact_gap > 0 else \
+            np.full(np.shape(hl), 1e6)
         net.edges.append((arm["outer"], hous["inner"], contact))
         parts["housing"] = hous
         outer = hous["outer"]
-    ro = g.outer_radius
-    # outer side surface (half length)
-    side_area = 2 * math.pi * ro * hl
-    h_side = coeff["side"] + coeff["side_radiation"]
-    net.edges.append((outer, -2, h_side * side_area))
-    # end cap: a disc of the outer radius, lumped; its faces half a cap away from its centre
+    side_area = 2 * math.pi * ro * hl                     # outer side surface (half length)
+    cap = None
     if g.end_length > 0:
-        vol = math.pi * ro ** 2 * g.end_length
-        cap = net.node("end cap", g.cap.volumetric_heat * vol)
+        # end cap: a disc of the outer radius, lumped; its faces half a cap away from its centre
+        cap = net.node("end cap", g.cap.volumetric_heat * math.pi * ro ** 2 * g.end_length)
         for name, p in parts.items():
-            if name == "mover":
-                continue
-            net.link(p["end"], cap, g.end_length / (2 * g.cap.k * p["end_area"]))
+            if name != "mover":
+                net.link(p["end"], cap, g.end_length / (2 * g.cap.k * p["end_area"]))
         # the mover end faces the cap through still air over the stroke gap
-        gap_len = max(hl - hm, 1e-3)
-        net.link(mover["end"], cap, gap_len / (k_air * mover["end_area"]))
+        net.link(mover["end"], cap, np.maximum(hl - hm, 1e-3) / (k_air * mover["end_area"]))
         cap_area = 2 * math.pi * ro * g.end_length + math.pi * ro ** 2
-        net.edges.append((cap, -1, (coeff["cap"] + coeff["cap_radiation"]) * cap_area))
+        cap_faces: tuple = ((cap, cap_area),)
         parts["end cap"] = {"mean": cap}
     else:
         cap_area = math.pi * ro ** 2
-        for name, p in parts.items():
-            if name != "mover":
-                net.edges.append((p["end"], -1, (coeff["cap"] + coeff["cap_radiation"]) * p["end_area"]))
-    info = {"parts": parts, "outer": outer, "side_area": side_area, "cap_area": cap_area}
-    return net, info
+        cap_faces = tuple((p["end"], p["end_area"]) for name, p in parts.items() if name != "mover")
+    capacity = np.stack([np.broadcast_to(np.asarray(c, dtype=float), (size,)) for c in net.capacity], axis=1)
+    edges = tuple((i, j, np.broadcast_to(np.asarray(gij, dtype=float), (size,))) for i, j, gij in net.edges)
+    return Network(names=tuple(net.names), edges=edges, capacity=capacity, parts=parts, outer=outer, cap=cap,
+                   side_area=np.broadcast_to(side_area, (size,)), cap_area=np.broadcast_to(cap_area, (size,)),
+                   cap_faces=cap_faces)
 
 
-def _matrices(net: _Net, ambient: float, sink: float):
-    n = len(net.names)
-    Gm = np.zeros((n, n))
-    b = np.zeros(n)
-    for i, j, gij in net.edges:
-        if j < 0:
-            Gm[i, i] += gij
-            b[i] += gij * (ambient if j == -1 else sink)
-        else:
-            Gm[i, i] += gij
-            Gm[j, j] += gij
-            Gm[i, j] -= gij
-            Gm[j, i] -= gij
-    return Gm, b
+def network_of(g: ThermalGeometry, cooling: Cooling) -> Network:
+    """The network of one geometry (the batch of one), with the armature–jacket contact of a water ``cooling``."""
+    return assemble(BatchGeometry.of([g]), cooling.contact_gap if cooling.kind == "water" else 0.0)
+
+
+def surface_system(net: Network, coeff: dict[str, float], ambient: float, k: int = 0,
+                   base: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Conductance matrix (W/K) and sink vector (W) of design ``k`` of ``net`` with the surface coefficients
+    ``coeff`` of :func:`surface_coefficients` (°C for ``ambient``); ``base`` is that design's internal
+    conductance matrix when already assembled (``net.conductance()[k]``, left unchanged)."""
+    G = net.conductance()[k] if base is None else base.copy()
+    b = np.zeros(net.n)
+    g_side = (coeff["side"] + coeff["side_radiation"]) * float(net.side_area[k])
+    G[net.outer, net.outer] += g_side
+    b[net.outer] += g_side * coeff["sink"]
+    h_cap = coeff["cap"] + coeff["cap_radiation"]
+    for node, area in net.cap_faces:
+        g_cap = h_cap * float(np.broadcast_to(area, net.side_area.shape)[k])
+        G[node, node] += g_cap
+        b[node] += g_cap * ambient
+    return G, b
+
+
+def info_of(net: Network) -> dict:
+    """The node map of a network of one design: ``parts``, ``outer``, ``side_area`` and ``cap_area`` (m²)."""
+    return {"parts": net.parts, "outer": net.outer, "side_area": float(net.side_area[0]),
+            "cap_area": float(net.cap_area[0])}
 
 
 # ------------------------------------------------------------------ losses
@@ -391,17 +523,18 @@ def solve_network(g: ThermalGeometry, cooling: Cooling, loss_ref: float, referen
     """The network of ``g`` with surface coefficients ``coeff`` solved once (the coefficients frozen).
 
     The copper loss ``loss_ref`` (W at ``reference`` °C) follows ``ρ_Cu(T)`` exactly (it enters the matrix);
-    ``iron_loss`` (W) heats the armature. Returns ``(net, info, T, G)``: the network, its node map, the node
-    temperatures (°C) and the conductance matrix (W/K) with the copper term included.
+    ``iron_loss`` (W) heats the armature. Returns ``(net, info, T, G)``: the :class:`Network` (of one design), its
+    node map (:func:`info_of`), the node temperatures (°C) and the conductance matrix (W/K) with the copper term
+    included.
     """
-    net, info = _build(g, coeff, cooling.contact_gap if cooling.kind == "water" else 0.0)
-    Gm, b = _matrices(net, ambient, coeff["sink"])
-    w = info["parts"]["winding"]["mean"]
+    net = network_of(g, cooling)
+    info = info_of(net)
+    Gm, b = surface_system(net, coeff, ambient)
+    w = net.parts["winding"]["mean"]
     a = COPPER_TEMPERATURE_COEFFICIENT
     p_half = 0.5 * loss_ref / (1 + a * (reference - 20))    # P = p (1 + a (T - 20)) for the half model
     Gm[w, w] -= p_half * a
     b[w] += p_half * (1 - 20 * a)
-    b[info["parts"]["armature"]["mean"]] += 0.5 * iron_loss
+    b[net.parts["armature"]["mean"]] += 0.5 * iron_loss
     T = np.linalg.solve(Gm, b)
     return net, info, T, Gm
-

@@ -14,10 +14,13 @@ from .network import (
     COOLING_PRESETS,
     COOLINGS,
     Cooling,
+    Network,
     ThermalGeometry,
     copper_loss_at,
-    solve_network,
+    info_of,
+    network_of,
     surface_coefficients,
+    surface_system,
     with_cooling,
 )
 
@@ -144,35 +147,18 @@ def steady_state(geometry: ThermalGeometry, cooling: Cooling | str = "natural", 
     ts, tc = Ta + 20.0, Ta + 10.0
     t_max = surface_limit(Ta)
     growth = P * COPPER_TEMPERATURE_COEFFICIENT / (1 + COPPER_TEMPERATURE_COEFFICIENT * (Tref - 20))   # W/K
+    # the network is built once; each iterate only changes its surface conductances (and the coolant's sink)
+    net = network_of(g, cooling)
+    outer, cap_node = net.outer, net.cap
+    w_node = net.parts["winding"]["mean"]
+    loss_terms = _loss_terms(net, P, Tref, Pfe)
     coeff = surface_coefficients(g, cooling, ts, tc, Ta)
-    net, info, T, Gm = solve_network(g, cooling, P, Tref, Ta, Pfe, coeff)
-    b = Gm @ T
-    outer = info["outer"]
-    cap = info["parts"].get("end cap")
-    cap_node = cap["mean"] if cap else None
-    h_now = (coeff["side"] + coeff["side_radiation"], coeff["cap"] + coeff["cap_radiation"])
-    fresh = False
     flowing = cooling.kind == "water" and cooling.coolant_flow is not None   # the sink follows the heat carried
     side_heat = 0.0
-    for it in range(1, max_iter + 1):
-        if it > 1 and (cap_node is None or fresh or flowing):
-            net, info, T, Gm = solve_network(g, cooling, P, Tref, Ta, Pfe, coeff)
-            b = Gm @ T
-            h_now = (coeff["side"] + coeff["side_radiation"], coeff["cap"] + coeff["cap_radiation"])
-            fresh = False
-        elif it > 1:
-            # only the two surface conductances change: update them in place
-            h_new = (coeff["side"] + coeff["side_radiation"], coeff["cap"] + coeff["cap_radiation"])
-            d_side = (h_new[0] - h_now[0]) * info["side_area"]
-            Gm[outer, outer] += d_side
-            b[outer] += d_side * coeff["sink"]
-            d_cap = (h_new[1] - h_now[1]) * info["cap_area"]
-            if cap_node is not None:
-                Gm[cap_node, cap_node] += d_cap
-                b[cap_node] += d_cap * Ta
-            h_now = h_new
-            T = np.linalg.solve(Gm, b)
-        w_node = info["parts"]["winding"]["mean"]
+    iterations = 0
+    for _ in range(max_iter):
+        iterations += 1
+        Gm, T = _solved(net, coeff, Ta, loss_terms)
         w = T[w_node]
         if not np.all(np.isfinite(T)) or w < Ta - 1e-6:
             # no positive solution with the coefficients of this guess: the fixed point, if any, is hotter
@@ -185,7 +171,6 @@ def steady_state(geometry: ThermalGeometry, cooling: Cooling | str = "natural", 
                     "reduce the loss or improve the cooling")
             ts, tc = min(Ta + 2 * (ts - Ta), t_max), min(Ta + 2 * (tc - Ta), t_max)
             coeff = surface_coefficients(g, cooling, ts, tc, Ta)
-            fresh = True
             continue
         ts_new = float(T[outer])
         tc_new = float(T[cap_node]) if cap_node is not None else ts_new
@@ -195,7 +180,7 @@ def steady_state(geometry: ThermalGeometry, cooling: Cooling | str = "natural", 
                                  f"would put a surface above {t_max:.0f} °C, beyond the air-property table")
         ts, tc = min(0.5 * (ts + ts_new), t_max), min(0.5 * (tc + tc_new), t_max)
         if flowing:
-            q = 2 * sum(gij * (T[i] - coeff["sink"]) for i, j, gij in net.edges if j == -2)
+            q = _heat_flows(net, coeff, T, Ta)[0]
             done = done and abs(q - side_heat) < tol * max(abs(q), 1.0)
             side_heat = 0.5 * (side_heat + q)
         if done:
@@ -204,13 +189,40 @@ def steady_state(geometry: ThermalGeometry, cooling: Cooling | str = "natural", 
     else:
         raise ThermalRunaway(f"copper_loss {P:.4g} W at {Tref:g} °C with {cooling.kind} cooling: the surface "
                              f"temperatures did not settle within {max_iter} iterations (no steady state found)")
-    net, info, T, Gm = solve_network(g, cooling, P, Tref, Ta, Pfe, coeff)
-    temps = {name: float(T[p["mean"]]) for name, p in info["parts"].items()}
-    temps["surface"] = float(T[info["outer"]])
+    _, T = _solved(net, coeff, Ta, loss_terms)
+    temps = {name: float(T[p["mean"]]) for name, p in net.parts.items()}
+    temps["surface"] = float(T[outer])
     p_now = copper_loss_at(P, temps["winding"], Tref)
-    temps["hot spot"] = _hot_spot(info, T, g, p_now, coeff["sink"])
-    side = 2 * sum(gij * (T[i] - coeff["sink"]) for i, j, gij in net.edges if j == -2)
-    caps = 2 * sum(gij * (T[i] - Ta) for i, j, gij in net.edges if j == -1)
-    return ThermalState(temperatures=temps, copper_loss=copper_loss_at(P, temps["winding"], Tref), iron_loss=Pfe,
-                        ambient=Ta, coefficients=dict(coeff), heat_to_side=float(side), heat_to_caps=float(caps),
-                        iterations=it)
+    temps["hot spot"] = _hot_spot(info_of(net), T, g, p_now, coeff["sink"])
+    side, caps = _heat_flows(net, coeff, T, Ta)
+    return ThermalState(temperatures=temps, copper_loss=p_now, iron_loss=Pfe, ambient=Ta, coefficients=dict(coeff),
+                        heat_to_side=side, heat_to_caps=caps, iterations=iterations)
+
+
+def _loss_terms(net: Network, loss_ref: float, reference: float, iron_loss: float) -> tuple:
+    """The losses of the half model as ``(winding node, -dP/dT, armature node, P at 0 °C, iron loss)`` (W/K, W):
+    ``P(T) = p (1 + a (T - 20))`` enters the winding's diagonal and the right-hand side; then the internal
+    conductance matrix (W/K) of the network's one design."""
+    a = COPPER_TEMPERATURE_COEFFICIENT
+    p_half = 0.5 * loss_ref / (1 + a * (reference - 20))
+    return net.parts["winding"]["mean"], p_half * a, net.parts["armature"]["mean"], p_half * (1 - 20 * a), \
+        0.5 * iron_loss, net.conductance()[0]
+
+
+def _solved(net: Network, coeff: dict, ambient: float, loss_terms: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """The conductance matrix (W/K, the copper term included) and node temperatures (°C) of the one design of
+    ``net`` at the surface coefficients ``coeff``."""
+    w, growth, arm, p0, pfe, base = loss_terms
+    Gm, b = surface_system(net, coeff, ambient, base=base)
+    Gm[w, w] -= growth
+    b[w] += p0
+    b[arm] += pfe
+    return Gm, np.linalg.solve(Gm, b)
+
+
+def _heat_flows(net: Network, coeff: dict, T: np.ndarray, ambient: float) -> tuple[float, float]:
+    """Heat (W, whole actuator) leaving by the outer side to its sink and by the caps to the ambient."""
+    side = 2 * (coeff["side"] + coeff["side_radiation"]) * float(net.side_area[0]) * (T[net.outer] - coeff["sink"])
+    h_cap = coeff["cap"] + coeff["cap_radiation"]
+    caps = 2 * sum(h_cap * float(np.ravel(area)[0]) * (T[node] - ambient) for node, area in net.cap_faces)
+    return float(side), float(caps)

@@ -17,6 +17,7 @@ from .network import (
     copper_loss_at,
     solve_network,
     surface_coefficients,
+    surface_system,
     with_cooling,
 )
 from .steady import steady_state
@@ -43,7 +44,7 @@ def time_constants(geometry: ThermalGeometry, cooling: Cooling | str = "natural"
     cooling = COOLING_PRESETS[cooling] if isinstance(cooling, str) else cooling
     g = with_cooling(geometry, cooling)
     net, info, T, Gm = solve_network(g, cooling, copper_loss, loss_temperature, ambient, 0.0, st.coefficients)
-    cap = np.array(net.cap)
+    cap = net.capacity[0]
     m, Gr, _, _ = _condensed(Gm, np.zeros(len(cap)), cap)
     lam = np.linalg.eigvals(np.diag(1 / cap[m]) @ Gr)
     return np.sort(1.0 / np.real(lam))[::-1]
@@ -84,36 +85,26 @@ def transient(geometry: ThermalGeometry, cooling: Cooling | str, t: np.ndarray, 
     Ta = finite("ambient", ambient)
     T0 = Ta if initial is None else finite("initial", initial)
     coeff = surface_coefficients(g, cooling, T0, T0, Ta)
-    net, info, T0s, G0 = solve_network(g, cooling, 0.0, loss_temperature, Ta, 0.0, coeff)
-    cap = np.array(net.cap)
+    net, info, _, _ = solve_network(g, cooling, 0.0, loss_temperature, Ta, 0.0, coeff)
+    cap = net.capacity[0]
     mass = cap > 0
     Tm = np.full(int(mass.sum()), T0)
     idx = {name: int(np.flatnonzero(np.flatnonzero(mass) == p["mean"])[0]) for name, p in info["parts"].items()}
     out = {name: [T0] for name in idx}
     loss = []
-    # the network is built once at unit loss; per step only the loss (right-hand side) and the two surface
-    # conductances change
-    b0 = G0 @ T0s                        # sinks only
+    # the network is built once; per step only the loss (right-hand side) and the surface conductances change
     w = info["parts"]["winding"]["mean"]
     arm = info["parts"]["armature"]["mean"]
     a = COPPER_TEMPERATURE_COEFFICIENT
     unit = 0.5 / (1 + a * (loss_temperature - 20))   # half model, per watt at loss_temperature
     outer = info["outer"]
-    cap_node = info["parts"]["end cap"]["mean"] if "end cap" in info["parts"] else None
-    h_ref = (coeff["side"] + coeff["side_radiation"], coeff["cap"] + coeff["cap_radiation"])
+    cap_node = net.cap
     s_nodes = ~mass
+    base = net.conductance()[0]
     for k in range(t.size - 1):
         Tw = Tm[idx["winding"]]
         pk = float(P[k]) * unit
-        Gm = G0.copy()
-        bvec = b0.copy()
-        d_side = (coeff["side"] + coeff["side_radiation"] - h_ref[0]) * info["side_area"]
-        Gm[outer, outer] += d_side
-        bvec[outer] += d_side * coeff["sink"]
-        if cap_node is not None:
-            d_cap = (coeff["cap"] + coeff["cap_radiation"] - h_ref[1]) * info["cap_area"]
-            Gm[cap_node, cap_node] += d_cap
-            bvec[cap_node] += d_cap * Ta
+        Gm, bvec = surface_system(net, coeff, Ta, base=base)
         Gm[w, w] -= pk * a
         bvec[w] += pk * (1 - 20 * a)
         bvec[arm] += 0.5 * iron_loss
