@@ -1,9 +1,10 @@
 """The batched analytic stage (:mod:`suspension.machine.design.batch`, :mod:`suspension.machine.thermal.batch`).
 
 Specifications: on random designs within the bounds (fixed seed) and on the stored study's fronts, every field of
-``evaluate_many`` equals the per-design ``evaluate``; the two differ only where an iterate of the thermal fixed
-point had no physical solution, which the per-design path reports as a runaway and the batch settles on the
-converged fixed point. Then physics that does not rest on the per-design code, and the input checks.
+``evaluate_many`` equals the per-design ``evaluate`` (both run the one sizing, ``size_designs``); the two differ
+only where an iterate of the thermal fixed point had no physical solution, which the per-design steady state
+continues by its own rule (or reports as a runaway) and the batch settles on the converged fixed point below
+400 °C. Then physics that does not rest on the per-design code, and the input checks.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from suspension.machine import thermal as th
 from suspension.machine.design.batch import DesignBatch, evaluate_many, to_design
 from suspension.machine.design.search import search_designs
 from suspension.machine.sizing import COPPER_TEMPERATURE_COEFFICIENT, prototype
-from suspension.machine.thermal.batch import BatchGeometry, steady_state_many
+from suspension.machine.thermal import BatchGeometry, steady_state_many
 
 COOLINGS = ("natural", "forced-air", "water")
 TOPOLOGIES = ("axial", "radial", "halbach")
@@ -30,8 +31,8 @@ RANDOM = 160
 RTOL = 1e-9
 """Agreement of the two paths: both solve the same linear systems along the same fixed-point iterates; they
 differ by rounding (the batch solves a two-port Schur complement, the per-design path the whole network)."""
-SENTINEL = 400.0
-"""The per-design path's runaway temperature."""
+LIMIT = 400.0
+"""The batched steady state's highest winding temperature, °C."""
 
 
 def _study_vectors(topology: str, cooling: str) -> np.ndarray:
@@ -52,10 +53,6 @@ def _row(batch: DesignBatch, name: str, i: int):
     return v[i] if isinstance(v, np.ndarray) and name != "x" else v
 
 
-def _sentinel(d: dz.Design) -> bool:
-    return d.winding_temperature == SENTINEL and d.hot_spot == SENTINEL and d.magnet_temperature == SENTINEL
-
-
 @pytest.mark.parametrize("cooling", COOLINGS)
 @pytest.mark.parametrize("topology", TOPOLOGIES)
 def test_batch_equals_per_design(topology, cooling):
@@ -68,7 +65,7 @@ def test_batch_equals_per_design(topology, cooling):
         d = dz.evaluate(topology, cooling, x)
         if not batch.out_of_range[i]:
             # the same iterates: every field to rounding
-            assert not _sentinel(d)
+            assert not d.runaway
             for name in compared:
                 want, got = getattr(d, name), _row(batch, name, i)
                 if name == "constraints":
@@ -78,8 +75,8 @@ def test_batch_equals_per_design(topology, cooling):
                 elif isinstance(want, (int, float)) and not isinstance(want, bool):
                     assert got == pytest.approx(want, rel=RTOL, abs=1e-300), f"row {i} {name}"
             continue
-        # an iterate without a solution: the per-design path's runaway test stopped there
-        if _sentinel(d):
+        # an iterate without a solution: the per-design path's continuation found no steady state
+        if d.runaway:
             if not batch.runaway[i]:
                 spurious.add(i)
         elif not batch.runaway[i]:
@@ -90,7 +87,8 @@ def test_batch_equals_per_design(topology, cooling):
     assert feasible_differs <= spurious
     # where the batch's converged state is feasible, the per-design verdict "runaway" was an artefact
     assert feasible_differs == {i for i in spurious if batch.feasible[i]}
-    assert not np.any(batch.winding_temperature == SENTINEL)
+    assert np.all(np.isfinite(batch.winding_temperature[~batch.runaway]))
+    assert np.all(batch.winding_temperature[~batch.runaway] <= LIMIT)
     assert np.all(np.isinf(batch.winding_temperature[batch.runaway]))
     assert np.all(batch.constraints[batch.runaway][:, dz.THERMAL_CONSTRAINTS] > 0)
     assert not np.any(batch.feasible[batch.runaway])
@@ -259,6 +257,23 @@ def test_bad_inputs_name_the_parameter(kwargs, name):
     args.update(kwargs)
     with pytest.raises(ValueError, match=name):
         evaluate_many(**args)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(x=(0.03, 0.01, 0.04, 8, 0.5)), "x"),
+    (dict(x=(0.03, 0.01, 0.04, 8, 1.2, 0.5)), "x"),
+    (dict(x=(0.03, -0.01, 0.04, 8, 0.5, 0.5)), "x"),
+    (dict(force_scale=0.0), "force_scale"),
+    (dict(armature_radius=-0.05), "armature_radius"),
+    (dict(ambient=95.0), "ambient"),
+    (dict(insulation="Z"), "insulation"),
+    (dict(speed=-1.0), "speed"),
+])
+def test_bad_per_design_inputs_name_the_parameter(kwargs, name):
+    args = dict(topology="axial", cooling="natural", x=tuple(GOOD[0]))
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=name):
+        dz.evaluate(**args)
 
 
 def test_bad_thermal_inputs_name_the_parameter():

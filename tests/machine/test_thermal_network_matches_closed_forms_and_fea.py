@@ -2,6 +2,7 @@
 textbook forms, energy balance, transients, and agreement with the axisymmetric heat-conduction FEA."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -11,14 +12,17 @@ from suspension.machine import thermal_materials as mat
 from suspension.machine.sizing import COPPER_TEMPERATURE_COEFFICIENT, prototype
 from suspension.machine.thermal import (
     COOLINGS,
+    BatchGeometry,
     Cooling,
     ThermalGeometry,
     ThermalRunaway,
+    assemble,
     copper_loss_at,
     geometry_from_design,
     iron_loss_bound,
     shell_resistances,
     steady_state,
+    steady_state_many,
     time_constants,
     transient,
 )
@@ -285,3 +289,62 @@ def test_bad_geometry_and_cooling():
         Cooling("water", coverage=0.0)
     with pytest.raises(ValueError, match="limit"):
         transient(geometry_from_design(prototype()), "natural", np.linspace(0, 1, 30000), 10.0)
+
+
+# ------------------------------------------------------------------ the one builder over N designs
+
+def _three_geometries():
+    base = geometry_from_design(prototype())
+    return [base, replace(base, mover_radius=0.9 * base.mover_radius, active_length=1.1 * base.active_length),
+            replace(base, armature_radius=1.05 * base.armature_radius, mover_length=0.8 * base.mover_length)]
+
+
+def test_network_of_n_designs_stacks_the_networks_of_one():
+    """``assemble`` over three designs gives, design by design, the matrices and capacities it gives each design
+    alone (the per-design path is its case N = 1), and the stacked networks conduct and store what each part does
+    by hand: no internal leak (rows sum to zero) and the heat capacities of the parts."""
+    gs = _three_geometries()
+    many = assemble(BatchGeometry.of(gs))
+    G = many.conductance()
+    for k, g in enumerate(gs):
+        one = assemble(BatchGeometry.of([g]))
+        assert one.names == many.names
+        np.testing.assert_allclose(G[k], one.conductance()[0], rtol=1e-13, atol=1e-12)
+        np.testing.assert_allclose(many.capacity[k], one.capacity[0], rtol=1e-13)
+        np.testing.assert_allclose(G[k].sum(axis=1), 0.0, atol=1e-9 * np.abs(G[k]).max())
+        ro, hl = g.outer_radius, g.active_length / 2
+        winding = math.pi * (g.winding_outer ** 2 - g.winding_inner ** 2) * hl * mat.winding_volumetric_heat(g.fill_factor)
+        armature = math.pi * (g.armature_radius ** 2 - g.bore_radius ** 2) * hl * g.lamination.volumetric_heat
+        mover = math.pi * g.mover_radius ** 2 * g.mover_length / 2 * g.mover_heat
+        cap = math.pi * ro ** 2 * g.end_length * g.cap.volumetric_heat
+        assert many.capacity[k].sum() == pytest.approx(winding + armature + mover + cap, rel=1e-12)
+        assert many.side_area[k] == pytest.approx(2 * math.pi * ro * hl, rel=1e-15)
+
+
+def test_batched_steady_state_equals_the_per_design_one_over_mixed_designs():
+    gs = _three_geometries()
+    st = steady_state_many(BatchGeometry.of(gs), "forced-air", [150.0, 200.0, 250.0], 40.0, 20.0, [2.0, 3.0, 4.0])
+    for k, g in enumerate(gs):
+        ref = steady_state(g, "forced-air", 150.0 + 50.0 * k, 40.0, 20.0, 2.0 + k)
+        assert st.winding[k] == pytest.approx(ref.winding, rel=1e-9)
+        assert st.hot_spot[k] == pytest.approx(ref.temperatures["hot spot"], rel=1e-9)
+        assert st.magnet[k] == pytest.approx(ref.magnet, rel=1e-9)
+
+
+def test_network_without_end_caps_balances_its_energy():
+    """With no end caps the winding's, armature's and housing's end faces exchange with the air themselves."""
+    g = ThermalGeometry(mover_radius=0.02, clearance=0.001, bore_radius=0.035, armature_radius=0.05,
+                        active_length=0.2, mover_length=0.15, end_length=0.0, rod_radius=0.005)
+    net = assemble(BatchGeometry.of([g]))
+    assert net.cap is None and len(net.cap_faces) == 2
+    s = steady_state(g, "natural", 80.0, 40.0, iron_loss=2.0)
+    assert s.heat_to_caps > 0
+    assert s.heat_to_side + s.heat_to_caps == pytest.approx(s.copper_loss + s.iron_loss, rel=1e-9)
+
+
+def test_batch_geometry_checks():
+    g = geometry_from_design(prototype())
+    with pytest.raises(ValueError, match="end_length"):
+        BatchGeometry.of([g, replace(g, end_length=0.01)])
+    with pytest.raises(ValueError, match="solid mover"):
+        BatchGeometry.of([g, replace(g, rod_radius=0.002)])
