@@ -12,9 +12,10 @@ length) with three coolings (natural convection, forced air, a water jacket) and
   hot-magnet remanence, the copper loss and, with the thermal network (:mod:`suspension.machine.thermal`), the
   winding and magnet temperatures; the constraints are the envelope, the insulation class (mean winding
   temperature by resistance within the IEC 60034-1 rise of the class, hot spot ≤ class), the magnet grade's
-  maximum temperature and the steel flux densities;
-* :mod:`.batch` — the same evaluation over arrays of designs (:func:`evaluate_many`), the analytic stage of the
-  optimiser and the search; :func:`to_design` reports one row through :func:`evaluate`;
+  maximum temperature and the steel flux densities. The sizing is written once, over arrays
+  (:func:`~.evaluate.size_designs`); :func:`evaluate` is its case of one design, with the per-design steady state;
+* :mod:`.batch` — :func:`evaluate_many`: that sizing over chunks of designs with the batched steady state, the
+  analytic stage of the optimiser and the search; :func:`to_design` reports one row through :func:`evaluate`;
 * :mod:`.search` — :func:`search_designs`: a Latin hypercube and a batched pattern search to the constraint boundary;
 * :mod:`.refine` — :func:`refine_cooling`: the lightest design per topology refined to its constraint boundary and
   FEA-corrected to the duty's force within :data:`FORCE_TOLERANCE`;
