@@ -27,10 +27,13 @@ help:
 	@echo "make reproduce  print the paper's numbers beside ours"
 	@echo "make bench      print the benchmark figures (no pass/fail)"
 
+# uv installs the pinned set (the same distributions pip chooses) with parallel downloads: 37 s with no cache
+# where pip took 15 min on a loaded 2-core machine; the package's own install tests use pip, as a user would
+UV_VERSION := 0.13.15
 $(STAMP): requirements.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet uv==$(UV_VERSION)
+	$(BIN)/uv pip install --quiet --python $(PY) -r requirements.txt
 	$(PY) -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (handbook)" >/dev/null
 	touch $@
 
@@ -54,8 +57,12 @@ setup: $(STAMP) $(VENDOR)
 # _build/html is rebuilt from scratch (Sphinx does not overwrite changed static files);
 # executed notebooks stay cached in _build/.jupyter_cache, so a rebuild is fast.
 CHROMIUM ?= /usr/bin/chromium
+# the chapters not yet in the execution cache, executed one per core into it (tools/execute_chapters.py):
+# the build then finds every chapter cached instead of executing them one after the other
+EXECUTE := $(PY) tools/execute_chapters.py --cache _build/.jupyter_cache
 book: setup
 	rm -rf _build/html
+	$(EXECUTE)
 	$(JB)
 	@# the whole book as one PDF, linked from every page (needs the tests' Chromium; see `make pdf`)
 	@if [ -x "$(CHROMIUM)" ]; then CHROMIUM=$(CHROMIUM) $(PY) tools/make_pdf.py --site _build/html; \
@@ -68,13 +75,16 @@ book: setup
 # Two pytest-xdist workers; --dist loadfile keeps each file on one worker, so that a module-scoped fixture
 # (a simulation, the install tests' venvs) is computed once
 XDIST := -n 2 --dist loadfile
+# the package tests do not need nbval's plugin (loading it imports nbformat and jsonschema's format checkers,
+# seconds in every worker)
+NO_NBVAL := -p no:nbval
 
 test-package: setup
-	$(PY) -m pytest tests -q --ignore=tests/browser $(XDIST)
+	$(PY) -m pytest tests -q --ignore=tests/browser $(XDIST) $(NO_NBVAL)
 
 # the package tests without those marked slow (tests/conftest.py: by path, or a @pytest.mark.slow with its reason)
 test-fast: setup
-	$(PY) -m pytest tests -q -m "not slow" $(XDIST)
+	$(PY) -m pytest tests -q -m "not slow" --ignore=tests/browser $(XDIST) $(NO_NBVAL)
 
 # configuration in pyproject.toml ([tool.ruff], [tool.mypy])
 LINTED := suspension tests tools bench book/_ext book/api_ext
@@ -98,6 +108,7 @@ record: setup
 # the book with warnings as errors, and its PDF (the browser tests check both)
 test-book: setup
 	rm -rf _build/html
+	$(EXECUTE)
 	$(JB)
 	CHROMIUM=$(CHROMIUM) $(PY) tools/make_pdf.py --site _build/html
 
