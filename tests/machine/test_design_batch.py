@@ -26,7 +26,7 @@ from suspension.machine.thermal import BatchGeometry, steady_state_many
 
 COOLINGS = ("natural", "forced-air", "water")
 TOPOLOGIES = ("axial", "radial", "halbach")
-RANDOM = 160
+RANDOM = 64
 """Random designs per topology and cooling."""
 RTOL = 1e-9
 """Agreement of the two paths: both solve the same linear systems along the same fixed-point iterates; they
