@@ -11,7 +11,7 @@ HTML    := _build/html/index.html
 # the inline backend whatever MPLBACKEND the caller exported, so that every figure is in the book
 JB      := MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter-book build . -W -n --keep-going
 
-.PHONY: help setup book pdf test test-fast test-package test-notebooks record test-book test-browser lint typecheck \
+.PHONY: help setup book pdf test test-fast test-package test-notebooks test-units record test-book test-browser lint typecheck \
         lab app app-notebooks hub reproduce bench clean
 
 help:
@@ -97,9 +97,14 @@ typecheck: setup
 # nbval executes every chapter: each cell must run without error, and each cell
 # tagged `nbval-check-output` (cell metadata, so readers never see it) must print what is stored in the notebook (after tests/nbval_sanitize.cfg).
 # (two chapters at a time: --dist loadfile keeps every cell of a chapter in one worker's kernel, in order)
+NBVAL := --nbval-lax --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg -p no:cacheprovider
 test-notebooks: setup
-	MPLBACKEND=Agg $(PY) -m pytest --nbval-lax --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg \
-	  -p no:cacheprovider notebooks -q $(XDIST)
+	MPLBACKEND=Agg $(PY) -m pytest $(NBVAL) notebooks -q $(XDIST)
+
+# make test's first stage: the package tests (slow ones included) and every chapter under nbval in one
+# session, so that a worker that has finished its files takes the next one, test file or chapter
+test-units: setup
+	MPLBACKEND=Agg $(PY) -m pytest notebooks tests --ignore=tests/browser $(NBVAL) -q $(XDIST)
 
 # Re-record, on purpose, the outputs nbval compares; prints every changed number (old -> new) first.
 record: setup
@@ -113,10 +118,11 @@ test-book: setup
 	CHROMIUM=$(CHROMIUM) $(PY) tools/make_pdf.py --site _build/html
 
 # Debian's chromium driven by Playwright (never a downloaded browser): every page offline, and Voilà live
+# (two workers, a file each at a time: the classroom-app and hub files start their own servers)
 test-browser: setup
-	$(PY) -m pytest tests/browser -q
+	$(PY) -m pytest tests/browser -q $(XDIST) $(NO_NBVAL)
 
-test: test-package test-notebooks test-book test-browser
+test: test-units test-book test-browser
 
 # Headless and root-safe: no browser is opened (open the URL it prints); --allow-root for containers
 LAB_FLAGS ?= --no-browser --allow-root --ServerApp.ip=127.0.0.1 --ServerApp.port=8888
