@@ -28,41 +28,53 @@ import numpy as np
 
 from ..._validate import choice, positive
 from ..design_topology import TOPOLOGIES
+from ..magnets import MU0, grade
 from ..thermal import COOLINGS, Cooling
 from .batch import evaluate_many
 from .evaluate import evaluate
-from .parameters import BOUNDS, CONSTRAINT_NAMES, FORCE, Design
-from .search import pattern_search, search_designs
+from .parameters import BOUNDS, FORCE, Design
+from .search import MIN_STEP, admissible, binding, pattern_search, search_designs
 from .verify import demag_margin, fea_force
 
 FORCE_TOLERANCE = 0.005
 """Largest relative deviation of the refined design's FEA force from the duty's force (a *design* choice of
 0.5 %, well above the FEA solver's own tolerance)."""
-MAX_ROUNDS = 6
+MAX_ROUNDS = 10
 """Refine-and-correct rounds before :func:`refine_cooling` gives up (it raises a ``ValueError``)."""
+DEMAG_BAND = 15.0
+"""kA/m: the magnet-temperature cap is moved until the FEA demagnetisation margin lies within ``[0, DEMAG_BAND]``
+(a *design* choice: about 2 K of magnet temperature, 0.1–0.3 kg, at the knee's temperature slope)."""
+DEMAG_MAX_STEP = 40.0
+"""Largest change of the magnet-temperature cap in one secant step, K (design choice of the search)."""
 
 
 @dataclass(frozen=True)
 class Round:
     """One refine-and-correct round: the correction it refined at, the design found (topology, total mass kg,
-    binding constraint) and that design's FEA force (N)."""
+    binding constraint), that design's FEA force (N), the magnet-temperature cap it was refined under (°C,
+    ``None`` without) and its FEA demagnetisation margin at twice its current (kA/m, ``None`` when not computed)."""
 
     force_scale: float
     topology: str
     total_mass: float
     binding: str
     fea_force: float
+    magnet_cap: float | None = None
+    demag_margin: float | None = None
 
     def as_dict(self) -> dict:
         return {"force_scale": self.force_scale, "topology": self.topology, "total_mass": self.total_mass,
-                "binding": self.binding, "fea_force": self.fea_force}
+                "binding": self.binding, "fea_force": self.fea_force, "magnet_cap": self.magnet_cap,
+                "demag_margin": self.demag_margin}
 
 
 @dataclass(frozen=True)
 class Refined:
     """The refined, FEA-corrected design of one cooling (``design``: the per-design report with ``fea_force``,
     ``fea_ratio``, ``corrected`` and ``demag_margin``), its binding constraint and margin (≤ 0), the rounds it took,
-    the analytic evaluations made and the wall time (s)."""
+    the analytic evaluations made, the wall time (s), the magnet-temperature cap of the final design (°C, ``None``
+    when the demagnetisation limit did not bind) and the steps of the cap (per round that moved it: the design's
+    ``magnet_temperature`` °C, its ``demag_margin`` kA/m and the ``next_cap`` °C)."""
 
     cooling: str
     design: Design
@@ -71,11 +83,13 @@ class Refined:
     rounds: tuple
     evaluations: int
     seconds: float
+    magnet_cap: float | None = None
+    demag_steps: tuple = ()
 
     def as_dict(self) -> dict:
         return {"cooling": self.cooling, "binding": self.binding, "margin": self.margin,
                 "rounds": [r.as_dict() for r in self.rounds], "evaluations": self.evaluations,
-                "seconds": self.seconds}
+                "seconds": self.seconds, "magnet_cap": self.magnet_cap, "demag_steps": list(self.demag_steps)}
 
 
 LOCAL_RADIUS = 0.03
@@ -84,7 +98,8 @@ bound's span (design choice)."""
 
 
 def local_refine(topology: str, cooling: str | Cooling, x, force_scale: float, force: float = FORCE,
-                 radius: float = LOCAL_RADIUS, samples: int = 1024, seed: int = 16) -> tuple[np.ndarray, str, float, int]:
+                 radius: float = LOCAL_RADIUS, samples: int = 1024, seed: int = 16, magnet_cap: float | None = None,
+                 min_step: float = MIN_STEP) -> tuple[np.ndarray, str, float, int]:
     """The lightest feasible design near ``x`` at correction ``force_scale``, refined to its constraint boundary.
 
     ``samples`` vectors uniformly within ``x ± radius σ`` (``σ`` the bounds' spans, clipped to
@@ -102,18 +117,18 @@ def local_refine(topology: str, cooling: str | Cooling, x, force_scale: float, f
         X = np.vstack([x[None, :], cloud])
         b = evaluate_many(topology, cooling, X, force=force, force_scale=force_scale)
         evaluations += len(b)
-        if b.feasible.any():
+        ok = admissible(b, magnet_cap)
+        if ok.any():
             break
         if radius >= 1:
             raise ValueError(f"x: no feasible {topology} design near it at force_scale {force_scale:.4f}")
         radius = min(2 * radius, 1.0)
-    start = X[np.flatnonzero(b.feasible)[np.argmin(b.total_mass[b.feasible])]]
+    start = X[np.flatnonzero(ok)[np.argmin(b.total_mass[ok])]]
     xs, _, _, more = pattern_search(topology, cooling, start[None, :], seed=seed, start_step=radius / 2,
-                                    force=force, force_scale=force_scale)
+                                    min_step=min_step, force=force, force_scale=force_scale, magnet_cap=magnet_cap)
     final = evaluate_many(topology, cooling, xs, force=force, force_scale=force_scale)
-    g = final.constraints[0]
-    j = int(np.argmax(g))
-    return xs[0], CONSTRAINT_NAMES[j], float(g[j]), evaluations + more + 1
+    name, margin = binding(final, magnet_cap)
+    return xs[0], name, margin, evaluations + more + 1
 
 
 def _lightest(cooling, topologies, scale: float, n: int, seed: int, seeds: dict, force: float):
@@ -133,17 +148,61 @@ def _lightest(cooling, topologies, scale: float, n: int, seed: int, seeds: dict,
     return t, s, evaluations
 
 
+def knee_slope(d: Design) -> float:
+    """How much the demagnetisation margin grows per kelvin the magnets run cooler, kA/m/K (first secant step).
+
+    The knee ``H_k = -0.9 H_cJ(T)`` moves by ``0.9 |dH_cJ/dT|``; the working field along the magnetisation by
+    ``dB_r/dT / (μ0 μ_r)`` the other way (a cooler magnet's own field is stronger); both from the grade's
+    temperature coefficients at the design's magnet temperature.
+    """
+    g = grade(d.magnet)
+    t = d.magnet_temperature
+    knee = (g.knee_field_at(t + 0.5) - g.knee_field_at(t - 0.5)) / 1e3
+    br = (g.remanence_at(t - 0.5) - g.remanence_at(t + 0.5)) / (MU0 * g.recoil_permeability) / 1e3
+    return max(abs(knee) - abs(br), 1.0)
+
+
+def _next_cap(tried: list[tuple[float, float]], slope: float) -> float:
+    """The next magnet-temperature cap (°C) from the ``(cap, margin kA/m)`` tried: regula falsi between the
+    warmest cap that passed and the coolest that failed once both exist, else a secant (the ``slope`` guess for
+    the first step) aimed :data:`DEMAG_BAND`/2 inside the limit."""
+    aim = DEMAG_BAND / 2
+    passed = [t for t in tried if t[1] >= 0]
+    failed = [t for t in tried if t[1] < 0]
+    if passed and failed:
+        (ca, ma), (cb, mb) = max(passed), min(failed)
+        c = cb + (aim - mb) * (ca - cb) / (ma - mb)
+        return min(max(c, ca + 0.1 * (cb - ca)), cb - 0.1 * (cb - ca))
+    if len(tried) >= 2:
+        (c1, m1), (c2, m2) = tried[-2], tried[-1]
+        if abs(c1 - c2) > 1e-9 and (m2 - m1) / (c1 - c2) > 0.5:
+            slope = (m2 - m1) / (c1 - c2)
+    c, m = tried[-1]
+    step = (aim - m) / slope
+    return c - float(np.clip(step, -DEMAG_MAX_STEP, DEMAG_MAX_STEP))
+
+
 def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float = FORCE, n: int = 4096,
                    seed: int = 16, seeds: dict | None = None, tolerance: float = FORCE_TOLERANCE,
                    max_rounds: int = MAX_ROUNDS, demag: bool = True) -> Refined:
-    """The lightest design of a cooling on its constraint boundary, FEA-corrected to ``force`` within ``tolerance``.
+    """The lightest design of a cooling on its constraint boundary, FEA-corrected to ``force`` within ``tolerance``,
+    whose FEA demagnetisation margin at twice its current is non-negative.
+
+    Every round refines locally at the current correction and cap, then solves the design by the FEA for its
+    force (:func:`~.verify.fea_force`) and its demagnetisation margin (:func:`~.verify.demag_margin`). The force
+    correction is updated as ``force_scale ← force_scale · F/F_FEA``. When the margin is negative the refinement
+    gains a constraint ``T_magnet ≤ cap`` (the magnets' coercivity rises as they cool), and the cap moves by secant
+    and regula falsi on the margin (:func:`_next_cap`) until a design within the force tolerance has a margin in
+    ``[0, DEMAG_BAND]`` kA/m. The lightest design that passed both is kept; where none did, the last design within
+    the force tolerance (its margin then negative).
 
     Parameters
     ----------
     cooling : str or Cooling
         One of :data:`~suspension.machine.thermal.COOLINGS` or a :class:`~suspension.machine.thermal.Cooling`.
     topologies : sequence of str
-        The topologies searched (:data:`~suspension.machine.design_topology.TOPOLOGIES`).
+        The topologies searched (:data:`~suspension.machine.design_topology.TOPOLOGIES`); the analytically
+        lightest is refined.
     force : float
         Continuous (RMS) force of the duty, N.
     n, seed
@@ -155,13 +214,13 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     max_rounds : int
         Refine-and-correct rounds at most.
     demag : bool
-        Compute the final design's demagnetisation margin (kA/m) at twice its current.
+        Compute the demagnetisation margin (kA/m) and hold it non-negative.
 
     Returns
     -------
     Refined
-        The final design (``force_scale`` its correction, ``fea_force`` N within ``tolerance`` of ``force``) and
-        every round.
+        The final design (``force_scale`` its correction, ``fea_force`` N within ``tolerance`` of ``force``,
+        ``demag_margin`` kA/m), every round (the last is the final design's) and every step of the cap.
     """
     t0 = time.perf_counter()
     kind = choice("cooling", cooling if isinstance(cooling, str) else str(getattr(cooling, "kind", "")), COOLINGS)
@@ -172,28 +231,41 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     tolerance = positive("tolerance", tolerance)
     max_rounds = int(positive("max_rounds", max_rounds))
     seeds = {t: np.asarray(v, dtype=float).reshape(-1, 6) for t, v in (seeds or {}).items() if len(v)}
-    scale, rounds, evaluations = 1.0, [], 0
-    chosen: tuple | None = None
-    topology, s, used = _lightest(cooling, topologies, scale, n, seed, seeds, force)
-    x, binding, margin = s.x, s.binding, s.margin
-    evaluations += used
+    topology, s, evaluations = _lightest(cooling, topologies, 1.0, n, seed, seeds, force)
+    x, binding, margin, scale, cap = s.x, s.binding, s.margin, 1.0, None
+    rounds: list[Round] = []
+    tried: list[tuple[float, float]] = []
+    accepted: list[tuple] = []
+    steps: list[dict] = []
+    fallback = None
     for k in range(max_rounds):
         if k:
-            x, binding, margin, used = local_refine(topology, cooling, x, scale, force=force, seed=seed)
+            x, binding, margin, used = local_refine(topology, cooling, x, scale, force=force, seed=seed,
+                                                    magnet_cap=cap)
             evaluations += used
         d = evaluate(topology, cooling, x, force=force, force_scale=scale)
         f = fea_force(d)
-        rounds.append(Round(scale, topology, d.total_mass, binding, f))
+        dm = demag_margin(d) if demag else None
+        rounds.append(Round(scale, topology, d.total_mass, binding, f, cap, dm))
         if abs(f / force - 1) <= tolerance:
-            chosen = (d, binding, margin, f)
-            break
+            d = replace(d, fea_force=f, fea_ratio=f / force, corrected=d.force_scale != 1.0, demag_margin=dm)
+            fallback = (d, binding, margin, cap)
+            if dm is None or (dm >= 0 and d.feasible):
+                accepted.append(fallback)
+                if dm is None or cap is None or dm <= DEMAG_BAND:
+                    break
         scale *= force / f
+        if dm is not None and (cap is not None or dm < 0):
+            # the demagnetisation limit binds: move the magnet-temperature cap toward the margin's zero
+            tried.append((d.magnet_temperature, dm))
+            cap = _next_cap(tried, knee_slope(d))
+            steps.append({"magnet_temperature": d.magnet_temperature, "demag_margin": dm, "next_cap": cap})
+    chosen = min(accepted, key=lambda a: a[0].total_mass) if accepted else fallback
     if chosen is None:
         raise ValueError(f"max_rounds: the FEA force of {kind} did not come within {tolerance:.1%} of {force:g} N "
                          f"in {max_rounds} rounds (last {rounds[-1].fea_force:.1f} N)")
-    d, binding, margin, f = chosen
-    d = replace(d, fea_force=f, fea_ratio=f / force, corrected=d.force_scale != 1.0)
-    if demag:
-        d = replace(d, demag_margin=demag_margin(d))
+    d, binding, margin, cap = chosen
+    if rounds[-1].total_mass != d.total_mass:
+        rounds.append(Round(d.force_scale, topology, d.total_mass, binding, float(d.fea_force), cap, d.demag_margin))
     return Refined(cooling=kind, design=d, binding=binding, margin=margin, rounds=tuple(rounds),
-                   evaluations=evaluations, seconds=time.perf_counter() - t0)
+                   evaluations=evaluations, seconds=time.perf_counter() - t0, magnet_cap=cap, demag_steps=tuple(steps))

@@ -19,6 +19,30 @@ from .parameters import BOUNDS, CONSTRAINT_NAMES
 
 START_STEP = 0.05
 """First relative step of the pattern search, as a fraction of each bound's span (design choice)."""
+MIN_STEP = 1e-6
+"""Last relative step of the pattern search, as a fraction of each bound's span (design choice)."""
+CAP_NAME = "magnet_cap"
+"""Name of the extra constraint ``T_magnet ≤ magnet_cap`` a search may carry (the demagnetisation limit)."""
+
+
+def admissible(b: DesignBatch, magnet_cap: float | None = None) -> np.ndarray:
+    """Which designs of a batch keep every constraint and, with ``magnet_cap`` (°C), have magnets no hotter."""
+    if magnet_cap is None:
+        return b.feasible
+    return b.feasible & (b.magnet_temperature <= magnet_cap)
+
+
+def binding(b: DesignBatch, magnet_cap: float | None = None, i: int = 0) -> tuple[str, float]:
+    """The constraint of design ``i`` closest to its limit (or furthest beyond) and its value: one of
+    :data:`~.parameters.CONSTRAINT_NAMES`, or :data:`CAP_NAME` (``(T_magnet - magnet_cap)/100 K``, the
+    normalisation of the thermal constraints)."""
+    g = list(b.constraints[i])
+    names = list(CONSTRAINT_NAMES)
+    if magnet_cap is not None:
+        g.append((float(b.magnet_temperature[i]) - magnet_cap) / 100)
+        names.append(CAP_NAME)
+    j = int(np.argmax(g))
+    return names[j], float(g[j])
 
 
 @dataclass(frozen=True)
@@ -42,21 +66,23 @@ class Search:
         return float(self.design.total_mass[0])
 
 
-def pattern_search(topology: str, cooling: str | Cooling, X, seed: int = 16, min_step: float = 1e-6,
-                   start_step: float = START_STEP, **kwargs) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+def pattern_search(topology: str, cooling: str | Cooling, X, seed: int = 16, min_step: float = MIN_STEP,
+                   start_step: float = START_STEP, magnet_cap: float | None = None,
+                   **kwargs) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """Refine feasible design vectors ``X`` (``(k, 6)``) to their constraint boundary, all starts in the same batches.
 
     Each round evaluates, around every start still moving, the compass points ``x ± s σ_j e_j`` (``σ_j`` the
     bound's span; ``s``, ``s/2``, ``s/4``, ``s/8``), one pole more and less, and 64 random directions at radius
     ``s``; a start moves to its lightest feasible lighter candidate, else its ``s`` halves, from ``start_step``
-    down to ``min_step``. At the end every lighter neighbour at the last step violates a constraint.
-    ``kwargs`` go to :func:`~.batch.evaluate_many`. Returns the final vectors, their total masses (kg), their
-    last steps and the number of evaluations. Deterministic for a ``seed``.
+    down to ``min_step``. At the end every lighter neighbour at the last step violates a constraint (with
+    ``magnet_cap``, °C, also ``T_magnet ≤ magnet_cap``: :func:`admissible`). ``kwargs`` go to
+    :func:`~.batch.evaluate_many`. Returns the final vectors, their total masses (kg), their last steps and the
+    number of evaluations. Deterministic for a ``seed``.
     """
     lo, hi = (np.array(b, dtype=float) for b in BOUNDS[topology])
     xs = np.array(X, dtype=float).reshape(-1, 6).copy()
     first = evaluate_many(topology, cooling, xs, **kwargs)
-    if not first.feasible.all():
+    if not admissible(first, magnet_cap).all():
         raise ValueError("X must hold feasible design vectors only")
     mass, evaluations = first.total_mass.copy(), len(first)
     span = hi - lo
@@ -76,10 +102,11 @@ def pattern_search(topology: str, cooling: str | Cooling, X, seed: int = 16, min
             groups.append(np.clip(xs[k] + np.vstack([compass, -compass, poles, directions]), lo, hi))
         b = evaluate_many(topology, cooling, np.vstack(groups), **kwargs)
         evaluations += len(b)
+        ok = admissible(b, magnet_cap)
         size = len(groups[0])
         for g, k in enumerate(moving):
             part = slice(g * size, (g + 1) * size)
-            better = b.feasible[part] & (b.total_mass[part] < mass[k] * (1 - 1e-12))
+            better = ok[part] & (b.total_mass[part] < mass[k] * (1 - 1e-12))
             if better.any():
                 j = int(np.flatnonzero(better)[np.argmin(b.total_mass[part][better])])
                 xs[k], mass[k] = groups[g][j], b.total_mass[part][j]
@@ -89,13 +116,15 @@ def pattern_search(topology: str, cooling: str | Cooling, X, seed: int = 16, min
 
 
 def search_designs(topology: str, cooling: str | Cooling, n: int = 4096, seed: int = 16, refine: bool = True,
-                   starts: int = 4, min_step: float = 1e-6, seeds=None, **kwargs) -> Search:
+                   starts: int = 4, min_step: float = MIN_STEP, seeds=None, magnet_cap: float | None = None,
+                   **kwargs) -> Search:
     """The lightest feasible design by sampling the bounds, then refined to its constraint boundary.
 
     ``n`` design vectors of a Latin hypercube (``scipy.stats.qmc``, ``seed``) over
     :data:`~suspension.machine.design.BOUNDS`, and any ``seeds`` (design vectors ``(k, 6)``, e.g. an earlier
     optimum), are evaluated at once; the ``starts`` lightest feasible ones are refined by :func:`pattern_search`
-    (with ``refine``) and the lightest refined start is returned. ``kwargs`` go to
+    (with ``refine``) and the lightest refined start is returned; ``magnet_cap`` (°C) adds ``T_magnet ≤
+    magnet_cap`` to the constraints (:func:`admissible`). ``kwargs`` go to
     :func:`~.batch.evaluate_many` (force, ambient, magnet, force_scale, …). Deterministic for a ``seed``.
     """
     from scipy.stats import qmc
@@ -114,18 +143,19 @@ def search_designs(topology: str, cooling: str | Cooling, n: int = 4096, seed: i
             raise ValueError("seeds must be finite design vectors")
         X = np.vstack([np.clip(extra, lo, hi), X])
     batch = evaluate_many(topology, cooling, X, **kwargs)
-    if not batch.feasible.any():
+    ok = admissible(batch, magnet_cap)
+    if not ok.any():
         raise ValueError(f"n: no feasible design among {len(X)} samples of {topology} with this cooling; sample more")
-    order = np.flatnonzero(batch.feasible)[np.argsort(batch.total_mass[batch.feasible], kind="stable")][:starts]
+    order = np.flatnonzero(ok)[np.argsort(batch.total_mass[ok], kind="stable")][:starts]
     xs, mass, evaluations = X[order].copy(), batch.total_mass[order].copy(), len(X)
     start, start_mass = xs[0].copy(), float(mass[0])
     step = np.full(len(xs), START_STEP)
     if refine:
-        xs, mass, step, more = pattern_search(topology, cooling, xs, seed=seed, min_step=min_step, **kwargs)
+        xs, mass, step, more = pattern_search(topology, cooling, xs, seed=seed, min_step=min_step,
+                                              magnet_cap=magnet_cap, **kwargs)
         evaluations += more
     best = int(np.argmin(mass))
     final = evaluate_many(topology, cooling, xs[best][None, :], **kwargs)
-    g = final.constraints[0]
-    j = int(np.argmax(g))
-    return Search(x=xs[best].copy(), design=final, binding=CONSTRAINT_NAMES[j], margin=float(g[j]), start=start,
+    name, margin = binding(final, magnet_cap)
+    return Search(x=xs[best].copy(), design=final, binding=name, margin=margin, start=start,
                   start_mass=start_mass, step=2 * float(step[best]), evaluations=evaluations + 1)
