@@ -289,7 +289,7 @@ def test_search_refines_to_the_constraint_boundary(cooling):
     assert found.design.feasible[0]
     assert found.total_mass <= stored["total_mass"]
     assert found.total_mass <= found.start_mass
-    assert -1e-5 < found.margin <= 0 and found.binding in dz.CONSTRAINT_NAMES
+    assert -1e-3 < found.margin <= 0 and all(n in dz.CONSTRAINT_NAMES for n in found.binding.split(" + "))
     lo, hi = (np.array(b, dtype=float) for b in dz.BOUNDS[stored["topology"]])
     steps = found.step * (hi - lo) * np.eye(6)
     poles = np.zeros((2, 6))

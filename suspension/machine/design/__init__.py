@@ -59,7 +59,7 @@ from .parameters import (
     binding_thermal_limit,
 )
 from .rating import FeaRating, continuous_rating, fea_thermal_rating, prototype_rated
-from .refine import FORCE_TOLERANCE, MAX_ROUNDS, Refined, local_refine, refine_cooling
+from .refine import DEMAG_BAND, FORCE_TOLERANCE, MAX_ROUNDS, Refined, local_refine, refine_cooling
 from .search import Search, pattern_search, search_designs
 from .study import (
     FULL,
@@ -75,6 +75,7 @@ from .study import (
     record_study,
     study_from_json,
     study_to_json,
+    uncapped,
 )
 from .verify import DEMAG_QUANTILE, demag_field, demag_margin, fea_force, pitch_solution, verify, verify_one
 
@@ -83,7 +84,7 @@ __all__ = [
     "FEA_TOLERANCE", "FILL_FACTOR", "FORCE", "INSULATION", "LINER", "MAGNET", "MAX_DIAMETER", "MAX_LENGTH",
     "PEAK_SPEED", "STEEL_LIMIT", "STROKE", "THERMAL_CONSTRAINTS", "THERMAL_LIMITS", "Design",
     "binding_thermal_limit",
-    "FORCE_TOLERANCE", "MAX_ROUNDS", "Refined", "local_refine", "refine_cooling",
+    "DEMAG_BAND", "FORCE_TOLERANCE", "MAX_ROUNDS", "Refined", "local_refine", "refine_cooling",
     "DesignBatch", "evaluate_many", "to_design", "Search", "pattern_search", "search_designs",
     "evaluate", "magnetics", "prototype_design", "reevaluate", "thermal_geometry",
     "Front", "optimise",
@@ -91,4 +92,5 @@ __all__ = [
     "FeaRating", "continuous_rating", "fea_thermal_rating", "prototype_rated",
     "FULL", "LIGHT", "MODEL_VERSION", "STUDY_FILE", "VERIFIED_PER_COOLING", "VERIFY_ROUNDS", "StaleStudy",
     "design_study", "fingerprint", "load_study", "record_study", "study_from_json", "study_to_json",
+    "uncapped",
 ]

@@ -44,6 +44,10 @@ MAX_ROUNDS = 10
 DEMAG_BAND = 15.0
 """kA/m: the magnet-temperature cap is moved until the FEA demagnetisation margin lies within ``[0, DEMAG_BAND]``
 (a *design* choice: about 2 K of magnet temperature, 0.1–0.3 kg, at the knee's temperature slope)."""
+CAP_RESOLUTION = 1.0
+"""K: the smallest move of the magnet-temperature cap (about 7 kA/m of margin, below the margin's own scatter
+between meshes of 4 and 5 mm, 2–45 kA/m on the study's designs); a passing design whose next cap would move
+less is kept (design choice of the search)."""
 DEMAG_MAX_STEP = 40.0
 """Largest change of the magnet-temperature cap in one secant step, K (design choice of the search)."""
 
@@ -74,7 +78,8 @@ class Refined:
     ``fea_ratio``, ``corrected`` and ``demag_margin``), its binding constraint and margin (≤ 0), the rounds it took,
     the analytic evaluations made, the wall time (s), the magnet-temperature cap of the final design (°C, ``None``
     when the demagnetisation limit did not bind) and the steps of the cap (per round that moved it: the design's
-    ``magnet_temperature`` °C, its ``demag_margin`` kA/m and the ``next_cap`` °C)."""
+    ``magnet_temperature`` °C, its ``demag_margin`` kA/m and the ``next_cap`` °C), and the wall time of its FEA
+    solves (s, ``fea_seconds``; the rest is the analytic search)."""
 
     cooling: str
     design: Design
@@ -85,11 +90,13 @@ class Refined:
     seconds: float
     magnet_cap: float | None = None
     demag_steps: tuple = ()
+    fea_seconds: float = 0.0
 
     def as_dict(self) -> dict:
         return {"cooling": self.cooling, "binding": self.binding, "margin": self.margin,
                 "rounds": [r.as_dict() for r in self.rounds], "evaluations": self.evaluations,
-                "seconds": self.seconds, "magnet_cap": self.magnet_cap, "demag_steps": list(self.demag_steps)}
+                "seconds": self.seconds, "fea_seconds": self.fea_seconds, "magnet_cap": self.magnet_cap,
+                "demag_steps": list(self.demag_steps)}
 
 
 LOCAL_RADIUS = 0.03
@@ -192,8 +199,9 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     force (:func:`~.verify.fea_force`) and its demagnetisation margin (:func:`~.verify.demag_margin`). The force
     correction is updated as ``force_scale ← force_scale · F/F_FEA``. When the margin is negative the refinement
     gains a constraint ``T_magnet ≤ cap`` (the magnets' coercivity rises as they cool), and the cap moves by secant
-    and regula falsi on the margin (:func:`_next_cap`) until a design within the force tolerance has a margin in
-    ``[0, DEMAG_BAND]`` kA/m. The lightest design that passed both is kept; where none did, the last design within
+    and regula falsi on the margin (:func:`_next_cap`, by :data:`CAP_RESOLUTION` at least) until a design within
+    the force tolerance has a margin in ``[0, DEMAG_BAND]`` kA/m, or a non-negative one and a cap that has settled.
+    The lightest design that passed both is kept; where none did, the last design within
     the force tolerance (its margin then negative).
 
     Parameters
@@ -238,28 +246,38 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     accepted: list[tuple] = []
     steps: list[dict] = []
     fallback = None
+    fea_seconds = 0.0
     for k in range(max_rounds):
         if k:
             x, binding, margin, used = local_refine(topology, cooling, x, scale, force=force, seed=seed,
                                                     magnet_cap=cap)
             evaluations += used
         d = evaluate(topology, cooling, x, force=force, force_scale=scale)
+        t_fea = time.perf_counter()
         f = fea_force(d)
         dm = demag_margin(d) if demag else None
+        fea_seconds += time.perf_counter() - t_fea
         rounds.append(Round(scale, topology, d.total_mass, binding, f, cap, dm))
+        proposal = cap
+        if dm is not None and (cap is not None or dm < 0):
+            # the demagnetisation limit binds: move the magnet-temperature cap toward the margin's zero, by at
+            # least CAP_RESOLUTION down while the margin is negative, and not at all for less once it passes
+            tried.append((d.magnet_temperature, dm))
+            proposal = _next_cap(tried, knee_slope(d))
+            if dm < 0:
+                proposal = min(proposal, (d.magnet_temperature if cap is None else cap) - CAP_RESOLUTION)
+            elif abs(proposal - cap) < CAP_RESOLUTION:
+                proposal = cap
+            steps.append({"magnet_temperature": d.magnet_temperature, "demag_margin": dm, "next_cap": proposal})
         if abs(f / force - 1) <= tolerance:
             d = replace(d, fea_force=f, fea_ratio=f / force, corrected=d.force_scale != 1.0, demag_margin=dm)
             fallback = (d, binding, margin, cap)
             if dm is None or (dm >= 0 and d.feasible):
                 accepted.append(fallback)
-                if dm is None or cap is None or dm <= DEMAG_BAND:
+                if dm is None or cap is None or dm <= DEMAG_BAND or proposal == cap:
                     break
         scale *= force / f
-        if dm is not None and (cap is not None or dm < 0):
-            # the demagnetisation limit binds: move the magnet-temperature cap toward the margin's zero
-            tried.append((d.magnet_temperature, dm))
-            cap = _next_cap(tried, knee_slope(d))
-            steps.append({"magnet_temperature": d.magnet_temperature, "demag_margin": dm, "next_cap": cap})
+        cap = proposal
     chosen = min(accepted, key=lambda a: a[0].total_mass) if accepted else fallback
     if chosen is None:
         raise ValueError(f"max_rounds: the FEA force of {kind} did not come within {tolerance:.1%} of {force:g} N "
@@ -268,4 +286,5 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     if rounds[-1].total_mass != d.total_mass:
         rounds.append(Round(d.force_scale, topology, d.total_mass, binding, float(d.fea_force), cap, d.demag_margin))
     return Refined(cooling=kind, design=d, binding=binding, margin=margin, rounds=tuple(rounds),
-                   evaluations=evaluations, seconds=time.perf_counter() - t0, magnet_cap=cap, demag_steps=tuple(steps))
+                   evaluations=evaluations, seconds=time.perf_counter() - t0, magnet_cap=cap, demag_steps=tuple(steps),
+                   fea_seconds=fea_seconds)

@@ -19,10 +19,15 @@ from .parameters import BOUNDS, CONSTRAINT_NAMES
 
 START_STEP = 0.05
 """First relative step of the pattern search, as a fraction of each bound's span (design choice)."""
-MIN_STEP = 1e-6
-"""Last relative step of the pattern search, as a fraction of each bound's span (design choice)."""
-CAP_NAME = "magnet_cap"
-"""Name of the extra constraint ``T_magnet ≤ magnet_cap`` a search may carry (the demagnetisation limit)."""
+MIN_STEP = 1e-4
+"""Last relative step of the pattern search, as a fraction of each bound's span (design choice: on six topology
+and cooling pairs the lightest mass found lay within 0.1 % of a search down to 1e-6, with a third fewer
+evaluations)."""
+CAP_NAME = "demagnetisation"
+"""Name of the extra constraint ``T_magnet ≤ magnet_cap`` a search may carry: the cap stands for the FEA
+demagnetisation limit (:func:`~.refine.refine_cooling`)."""
+ACTIVE = 1e-3
+"""A constraint within this of zero binds (normalised as the constraints are: 0.1 K for the thermal ones)."""
 
 
 def admissible(b: DesignBatch, magnet_cap: float | None = None) -> np.ndarray:
@@ -33,16 +38,20 @@ def admissible(b: DesignBatch, magnet_cap: float | None = None) -> np.ndarray:
 
 
 def binding(b: DesignBatch, magnet_cap: float | None = None, i: int = 0) -> tuple[str, float]:
-    """The constraint of design ``i`` closest to its limit (or furthest beyond) and its value: one of
-    :data:`~.parameters.CONSTRAINT_NAMES`, or :data:`CAP_NAME` (``(T_magnet - magnet_cap)/100 K``, the
-    normalisation of the thermal constraints)."""
+    """The constraints of design ``i`` that bind and the largest constraint value.
+
+    The names (of :data:`~.parameters.CONSTRAINT_NAMES`, or :data:`CAP_NAME` for ``(T_magnet - magnet_cap)/100
+    K``, the normalisation of the thermal constraints) of every constraint within :data:`ACTIVE` of the largest
+    value, joined by ``" + "``, closest first.
+    """
     g = list(b.constraints[i])
     names = list(CONSTRAINT_NAMES)
     if magnet_cap is not None:
         g.append((float(b.magnet_temperature[i]) - magnet_cap) / 100)
         names.append(CAP_NAME)
-    j = int(np.argmax(g))
-    return names[j], float(g[j])
+    top = max(g)
+    order = sorted((j for j in range(len(g)) if g[j] >= top - ACTIVE), key=lambda j: -g[j])
+    return " + ".join(names[j] for j in order), float(top)
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from dataclasses import replace
 from pathlib import Path
 
@@ -47,41 +47,70 @@ def _refined(key: tuple, seeds: dict, seed: int) -> Refined | None:
         return None
 
 
+def _prototype(verify_fea: bool) -> tuple[Design, float]:
+    """The prototype rated with natural convection (FEA-corrected, with its demagnetisation margin with
+    ``verify_fea``) and the wall time it took (s)."""
+    t0 = time.perf_counter()
+    proto = prototype_rated("natural", fea=verify_fea)
+    if verify_fea:
+        proto = replace(proto, demag_margin=demag_margin(proto))
+    return proto, time.perf_counter() - t0
+
+
+class _Serial:
+    """The executor interface of :class:`~concurrent.futures.ProcessPoolExecutor` run in this process."""
+
+    def submit(self, fn, *args) -> Future:
+        f: Future = Future()
+        f.set_result(fn(*args))
+        return f
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        return None
+
+
 def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["generations"], seed: int = 16,
                  verify_fea: bool = True, workers: int = 2, scheduler: str | None = None) -> dict:
     """Fronts for every topology and cooling, the lightest FEA-corrected design per cooling, and the prototype.
 
-    The fronts come from :func:`~.optimise.optimise`; per cooling, :func:`~.refine.refine_cooling` (seeded with the
-    fronts' designs) refines the lightest design to its constraint boundary and corrects it by the FEA to the duty's
-    force within :data:`~.refine.FORCE_TOLERANCE`, then checks its limits and its demagnetisation margin. Only for a
-    cooling whose refined design fails a check (with ``verify_fea``) are the fronts' designs FEA-verified instead
-    (:func:`~.verify.verify`, :data:`VERIFY_ROUNDS` rounds). Returns ``{"fronts": {(topology, cooling): Front},
-    "best": {cooling: Design}, "refined": {cooling: [Refined.as_dict() per topology, with "passed"]},
-    "prototype": Design, "checked": [Design], "seconds": {"optimisation": s, "refinement": s, "verification": s}}``
-    (wall times). Deterministic for given arguments.
+    The fronts come from :func:`~.optimise.optimise`; per topology and cooling, :func:`~.refine.refine_cooling`
+    (seeded with that front's designs) refines the lightest design to its constraint boundary, corrects it by the
+    FEA to the duty's force within :data:`~.refine.FORCE_TOLERANCE` and holds its FEA demagnetisation margin
+    non-negative; the lightest that keeps every limit and that margin is a cooling's best. Only for a cooling
+    with none (with ``verify_fea``) are the fronts' designs FEA-verified instead (:func:`~.verify.verify`,
+    :data:`VERIFY_ROUNDS` rounds). One pool of ``workers`` processes runs the prototype's rating, the
+    optimisations and, as each front is found, its refinement. Returns ``{"fronts": {(topology, cooling):
+    Front}, "best": {cooling: Design}, "refined": {cooling: [Refined.as_dict() per topology, with "passed"]},
+    "prototype": Design, "checked": [Design], "seconds": {"optimisation": s, "refinement": s, "verification": s,
+    "prototype": s, "total": s}}`` (wall times; the optimisation's is until the last front, the refinement's from
+    then until the last refined design, the prototype's its own job's). Deterministic for given arguments.
     """
     t0 = time.perf_counter()
     keys = [(t, c) for c in COOLINGS for t in TOPOLOGIES]
-    if workers > 1:
-        with ProcessPoolExecutor(max_workers=int(workers)) as pool:
-            futures = {k: pool.submit(optimise, k[0], k[1], pop_size, generations, seed) for k in keys}
-            fronts = {k: f.result() for k, f in futures.items()}
-    else:
-        fronts = {k: optimise(k[0], k[1], pop_size, generations, seed) for k in keys}
-    t_opt = time.perf_counter() - t0
-    t1 = time.perf_counter()
     best: dict[str, Design] = {}
     refined: dict[str, list[dict]] = {}
+    found: dict[tuple, Refined | None] = {}
+    with (ProcessPoolExecutor(max_workers=int(workers)) if workers > 1 else _Serial()) as pool:
+        proto_job = pool.submit(_prototype, verify_fea)
+        opt = {pool.submit(optimise, k[0], k[1], pop_size, generations, seed): k for k in keys}
+        fronts: dict[tuple, Front] = {}
+        pending: dict[Future, tuple] = {}
+        for f in as_completed(opt):
+            k = opt[f]
+            fronts[k] = f.result()
+            if verify_fea:
+                # every topology refined and corrected on its own (the FEA correction differs between topologies)
+                pending[pool.submit(_refined, k, {k[0]: [d.x for d in fronts[k].designs]}, seed)] = k
+        t_opt = time.perf_counter() - t0
+        for f in as_completed(pending):
+            found[pending[f]] = f.result()
+        t_ref = time.perf_counter() - t0 - t_opt
+        proto, t_proto = proto_job.result()
+    fronts = {k: fronts[k] for k in keys}
     if verify_fea:
-        # every topology refined and corrected on its own (the FEA correction differs between topologies), the
-        # lightest that keeps its limits and its demagnetisation margin taken
-        args = {k: {k[0]: [d.x for d in fronts[k].designs]} for k in keys}
-        if workers > 1:
-            with ProcessPoolExecutor(max_workers=int(workers)) as pool:
-                pending = {k: pool.submit(_refined, k, args[k], seed) for k in keys}
-                found = {k: f.result() for k, f in pending.items()}
-        else:
-            found = {k: _refined(k, args[k], seed) for k in keys}
         for c in COOLINGS:
             candidates = [r for r in (found[(t, c)] for t in TOPOLOGIES) if r is not None]
             refined[c] = [dict(r.as_dict(), topology=r.design.topology, total_mass=r.design.total_mass,
@@ -90,7 +119,6 @@ def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["ge
             good = [r.design for r in candidates if _passed(r.design)]
             if good:
                 best[c] = min(good, key=lambda d: d.total_mass)
-    t_ref = time.perf_counter() - t1
     t1 = time.perf_counter()
     pools = {c: sorted((d for (t, cc), f in fronts.items() if cc == c for d in f.designs),
                        key=lambda d: d.total_mass) for c in COOLINGS}
@@ -109,16 +137,25 @@ def design_study(pop_size: int = LIGHT["pop_size"], generations: int = LIGHT["ge
             good = [d for d in checked if d.cooling == c and ok(d)]
             if c not in best and good:
                 best[c] = min(good, key=lambda d: d.total_mass)
-    proto = prototype_rated("natural", fea=verify_fea)
-    if verify_fea:
-        proto = replace(proto, demag_margin=demag_margin(proto))
     return {"fronts": fronts, "best": best, "refined": refined, "prototype": proto, "checked": checked_all,
-            "seconds": {"optimisation": t_opt, "refinement": t_ref, "verification": time.perf_counter() - t1}}
+            "seconds": {"optimisation": t_opt, "refinement": t_ref, "verification": time.perf_counter() - t1,
+                        "prototype": t_proto, "total": time.perf_counter() - t0}}
+
+
+def uncapped(study: dict, cooling: str, topology: str) -> dict | None:
+    """The last round of a refined (cooling, topology) refined without a magnet-temperature cap: the design on the
+    analytic constraint boundary before the demagnetisation limit moved it (a :class:`~.refine.Round` as a dict:
+    ``total_mass`` kg, ``fea_force`` N, ``demag_margin`` kA/m), ``None`` when that pair was not refined."""
+    for r in study.get("refined", {}).get(cooling, []):
+        if r["topology"] == topology:
+            free = [x for x in r["rounds"] if x.get("magnet_cap") is None]
+            return free[-1] if free else None
+    return None
 
 
 STUDY_FILE = "design_study.json"
 """The light study as computed by :func:`design_study` (written by :data:`RECORD_COMMAND`), beside this module."""
-MODEL_VERSION = "refined-fea-1000N-cold-steel-2"
+MODEL_VERSION = "refined-fea-1000N-demag-capped-1"
 """Version of the models the stored study rests on (design, field models, thermal network, materials, FEA,
 sizing, magnets, the magnet catalogue). A developer changes it on purpose when a change alters what the study
 computes, then re-records the study with :data:`RECORD_COMMAND`."""
