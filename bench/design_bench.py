@@ -104,7 +104,7 @@ def main() -> None:
         scheduler = cluster.scheduler_address
     try:
         t = time.perf_counter()
-        s = dz.design_study(**args, seed=16, workers=a.workers, scheduler=scheduler)
+        s = dz.design_study(args["pop_size"], args["generations"], seed=16, workers=a.workers, scheduler=scheduler)
         report(s, ("light" if a.light else "full") + f" study, {args}", time.perf_counter() - t)
     finally:
         if cluster is not None:

@@ -11,12 +11,14 @@ two stages until they agree:
    with the correction (a fresh global search may land in another local minimum, whose FEA ratio differs);
 2. **correct** — :func:`~.verify.fea_force` re-solves that design by the FEA at its hot-magnet temperature; the
    correction becomes ``force_scale ← force_scale · F/F_FEA`` (the analytical force over the FEA force at the same
-   ampere-turns), and the design is refined again at it.
+   ampere-turns), and the design is refined again at it;
+3. **demagnetise** — in the same round :func:`~.verify.demag_margin` solves it at twice its current. Where the
+   margin is negative, the next rounds refine under a cap on the magnet temperature (a cooler magnet has more
+   coercivity), moved by secant and regula-falsi steps on the margin toward its zero.
 
-It stops when the FEA force of the refined design is within :data:`FORCE_TOLERANCE` of the duty ``F``. The final
-design is reported by the per-design path (:func:`~.evaluate.evaluate`: its thermal constraints), and its
-demagnetisation margin at twice its current is computed by the FEA (:func:`~.verify.demag_margin`), as
-:func:`~.verify.verify_one` does.
+It stops when the FEA force of the refined design is within :data:`FORCE_TOLERANCE` of the duty ``F`` and its
+margin is non-negative (within :data:`DEMAG_BAND` of zero, or at a cap that has settled, when the limit binds).
+The final design is reported by the per-design path (:func:`~.evaluate.evaluate`: its thermal constraints).
 """
 
 from __future__ import annotations
@@ -240,12 +242,13 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     max_rounds = int(positive("max_rounds", max_rounds))
     seeds = {t: np.asarray(v, dtype=float).reshape(-1, 6) for t, v in (seeds or {}).items() if len(v)}
     topology, s, evaluations = _lightest(cooling, topologies, 1.0, n, seed, seeds, force)
-    x, binding, margin, scale, cap = s.x, s.binding, s.margin, 1.0, None
+    x, binding, margin, scale = s.x, s.binding, s.margin, 1.0
+    cap: float | None = None
     rounds: list[Round] = []
     tried: list[tuple[float, float]] = []
     accepted: list[tuple] = []
     steps: list[dict] = []
-    fallback = None
+    fallback: tuple | None = None
     fea_seconds = 0.0
     for k in range(max_rounds):
         if k:
@@ -266,7 +269,7 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
             proposal = _next_cap(tried, knee_slope(d))
             if dm < 0:
                 proposal = min(proposal, (d.magnet_temperature if cap is None else cap) - CAP_RESOLUTION)
-            elif abs(proposal - cap) < CAP_RESOLUTION:
+            elif cap is not None and abs(proposal - cap) < CAP_RESOLUTION:
                 proposal = cap
             steps.append({"magnet_temperature": d.magnet_temperature, "demag_margin": dm, "next_cap": proposal})
         if abs(f / force - 1) <= tolerance:
