@@ -192,8 +192,10 @@ def levelled_weights(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeig
     is at most ``max_sag`` (m); ``weights`` unchanged if they already keep it.
 
     The deflection gain of an LQR tuned for comfort is negative (it cancels part of ``k_s``, so the body sags
-    more under a load); a larger travel weight ``q_t`` raises it. The factor on ``q_t`` is found by bisection on
-    its logarithm (1 to 10⁸, to 0.1 % of the factor).
+    more under a load); a larger travel weight ``q_t`` raises it. The factor on ``q_t`` is bracketed by decades
+    from 1 up (at most 10⁸), then found by bisection on its logarithm within its decade (to 0.1 % of the
+    factor), so that no Riccati equation is solved at a weight far beyond the one needed (at 10⁸ some cars have
+    no accurate solution).
     """
     if not isinstance(weights, LQRWeights):
         raise ValueError("weights must be an LQRWeights")
@@ -206,9 +208,13 @@ def levelled_weights(params: QuarterCar = TABLE_I, weights: LQRWeights = LQRWeig
 
     if sag(1.0) <= limit:
         return weights
-    lo, hi = 0.0, 8.0
-    if sag(10 ** hi) > limit:
-        raise ValueError(f"no travel weight keeps the static sag under {payload:g} kg within {1e3 * limit:g} mm")
+    hi = 1.0
+    while sag(10 ** hi) > limit:
+        if hi >= 8.0:
+            raise ValueError(f"no travel weight up to 10⁸ times the given one keeps the static sag under "
+                             f"{payload:g} kg within {1e3 * limit:g} mm")
+        hi += 1.0
+    lo = hi - 1.0
     while hi - lo > 4.3e-4:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if sag(10 ** mid) > limit else (lo, mid)

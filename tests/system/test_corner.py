@@ -42,6 +42,7 @@ def test_battery_is_mechanical_plus_copper_plus_drive(design, name):
        b=st.floats(500, 3000), damper=st.sampled_from([0.0, 400.0]), name=st.sampled_from(STATIC_LAWS),
        road=st.sampled_from([("B", 50.0), ("C", 72.0), ("D", 100.0)]))
 @example(ms=218.0, mu=25.0, ks=1.2e4, kt=1.2e5, b=500.0, damper=0.0, name="lqr", road=("C", 72.0))  # slycot: "poor scaling"
+@example(ms=547.0, mu=40.0, ks=25258.0, kt=1.2e5, b=500.0, damper=0.0, name="lqr", road=("B", 50.0))  # levelling
 def test_suspension_absorbs_the_road_power_for_any_car(ms, mu, ks, kt, b, damper, name, road):
     """Whatever the car, the law and a parallel damper, the actuator and damper absorb π² k_t G_d(n0) n0² V.
 
@@ -147,6 +148,17 @@ def test_levelled_lqr_keeps_sag_within_half_the_stroke(stroke):
     ctrl = levelled_lqr(TABLE_I, max_sag=stroke / 2)
     assert static_sag(TABLE_I, ctrl) <= stroke / 2 + 1e-6
     assert static_sag(TABLE_I, ctrl) >= 0.98 * stroke / 2      # the least travel weight that does it
+
+
+def test_levelling_a_heavy_softly_sprung_car_needs_no_extreme_weight():
+    """A 547 kg body on a 25 kN/m spring needs about twice the default travel weight to keep 100 kg within
+    90 mm; the factor is bracketed by decades from 1, so no Riccati equation is solved at 10⁸ times the weight
+    (where this car's has no accurate solution: a relative residual of 1.5 %)."""
+    car = QuarterCar(sprung_mass=547.0, unsprung_mass=40.0, spring_stiffness=25258.0, tyre_stiffness=1.2e5,
+                     damping=500.0)
+    ctrl = levelled_lqr(car, max_sag=0.09)
+    assert 0.98 * 0.09 <= static_sag(car, ctrl) <= 0.09 + 1e-6
+    assert 1 < ctrl.info["design"].weights.travel / LQRWeights().travel < 10
 
 
 def test_corner_lqr_is_levelled_for_its_actuator():
