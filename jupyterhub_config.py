@@ -51,6 +51,9 @@ c.Spawner.args = [
     "--MappingKernelManager.cull_connected=False",
     # wait for a view's outputs as long as they take (nbclient's 4 s default drops them on a loaded machine)
     "--VoilaExecutor.iopub_timeout=300",
+    # a page loads only the widget manager's front-end extensions (not every one installed, e.g. plotly's)
+    "--VoilaConfiguration.extension_allowlist=@jupyter-widgets/jupyterlab-manager",
+    "--VoilaConfiguration.extension_allowlist=@voila-dashboards/widgets-manager8",
 ]
 c.Spawner.environment = {
     "JUPYTER_PATH": str(TEMPLATE),

@@ -5,8 +5,10 @@ kernels with their memory, and drive a chapter in Debian's Chromium (every reque
 blocked and counted).
 
 For each chapter it opens the page once the pre-heated pools are full (warm) and measures the seconds
-from navigation until the first live slider is on screen with its figure, then from a slider step until
-the view's output changes. Prints one line per chapter; no pass/fail (the browser tests hold the limits).
+from navigation until the first live slider is on screen with its figure, and the steps on the way there
+(page served, front end loaded, kernel connected, widget state arriving), then from a slider step until
+the view's output changes. Prints two lines per chapter and the load average; no pass/fail (the browser
+tests hold the limits).
 """
 
 from __future__ import annotations
@@ -31,7 +33,9 @@ APP_FLAGS = ["--no-browser", "--Voila.ip=127.0.0.1", "--template=handbook",
              "--VoilaConfiguration.preheat_kernel=True",
              "--VoilaConfiguration.multi_kernel_manager_class=handbook_kernels.HandbookKernelManager",
              "--MappingKernelManager.cull_idle_timeout=60", "--MappingKernelManager.cull_interval=15",
-             "--MappingKernelManager.cull_connected=False", "--VoilaExecutor.iopub_timeout=300"]
+             "--MappingKernelManager.cull_connected=False", "--VoilaExecutor.iopub_timeout=300",
+             "--VoilaConfiguration.extension_allowlist=@jupyter-widgets/jupyterlab-manager",
+             "--VoilaConfiguration.extension_allowlist=@voila-dashboards/widgets-manager8"]
 SLIDER = ".widget-hslider .noUi-handle"
 
 
@@ -105,6 +109,20 @@ SIGNATURE = """() => [...document.querySelectorAll('.jp-OutputArea-output img')]
 READY = "() => document.querySelectorAll('.jp-OutputArea-output img, .widget-output img').length > 0"
 
 
+#: the page's own timeline (seconds from navigation): the HTML served in full (a warm page's is pre-rendered
+#: in the pooled kernel), the front end's scripts loaded and run (the load event)
+NAVIGATION = """() => { const n = performance.getEntriesByType('navigation')[0];
+    return {html_s: n.responseEnd / 1000, scripts_s: n.loadEventEnd / 1000, html_bytes: n.encodedBodySize}; }"""
+#: the steps of :func:`session`'s ``steps``, in order, with what each marks
+STEPS = {"html_s": "page served", "scripts_s": "front end loaded", "kernel_s": "kernel connected",
+         "state_s": "widget state arriving", "first_s": "slider and figure shown"}
+
+
+def steps_line(steps: dict) -> str:
+    """The steps of one opening (or their medians) as one line."""
+    return ", ".join(f"{STEPS[k]} {steps[k]:.1f} s" for k in STEPS if k in steps)
+
+
 def _route(external: list[str]):
     async def route(r):
         u = r.request.url
@@ -121,17 +139,24 @@ async def session(browser, url: str, name: str, duration_s: float = 0.0, timeout
     """One student: open chapter ``name``, wait for its first usable slider (seconds from navigation),
     then step sliders for ``duration_s`` seconds, timing each step until the view changes.
 
-    Returns ``first_s``, ``latencies_s`` (one per step), ``external`` (requests that tried to leave
-    the machine) and, with ``close=False``, the open ``context``."""
+    Returns ``first_s``, ``steps`` (seconds from navigation to each step of the opening, :data:`STEPS`, and
+    the HTML's size in bytes), ``latencies_s`` (one per slider step), ``external`` (requests that tried to
+    leave the machine) and, with ``close=False``, the open ``context``."""
     ctx = await browser.new_context(viewport={"width": 1300, "height": 900})
     external: list[str] = []
     await ctx.route("**/*", _route(external))
     pg = await ctx.new_page()
+    socket_at: list[float] = []   # seconds from navigation: the kernel's websocket opened, its first frame
+    pg.on("websocket", lambda ws: (socket_at.append(time.perf_counter() - t0),
+                                   ws.once("framereceived", lambda _: socket_at.append(time.perf_counter() - t0))))
     t0 = time.perf_counter()
     await pg.goto(f"{url}/voila/render/{name}", timeout=timeout_s * 1000)
     await pg.locator(SLIDER).first.wait_for(state="visible", timeout=timeout_s * 1000)
     await pg.wait_for_function(READY, timeout=timeout_s * 1000)
     first = time.perf_counter() - t0
+    steps = await pg.evaluate(NAVIGATION)
+    steps.update(kernel_s=socket_at[0] if socket_at else float("nan"),
+                 state_s=socket_at[1] if len(socket_at) > 1 else float("nan"), first_s=first)
     latencies = []
     handles = pg.locator(SLIDER)
     n = await handles.count()
@@ -149,7 +174,7 @@ async def session(browser, url: str, name: str, duration_s: float = 0.0, timeout
         except Exception:  # noqa: BLE001 - a step that changed nothing within 60 s counts as 60 s
             latencies.append(60.0)
         k += 1
-    out = {"chapter": name, "first_s": first, "latencies_s": latencies, "external": external}
+    out = {"chapter": name, "first_s": first, "steps": steps, "latencies_s": latencies, "external": external}
     if close:
         await ctx.close()
     else:
@@ -189,15 +214,18 @@ def main() -> int:
             proc, url = start_app(app_dir, template, log)
             try:
                 filled = wait_for_pools(log_path, len(names))
-                print(f"pre-heated pools filled {filled:.0f} s after start ({len(names)} chapters)")
+                print(f"pre-heated pools filled {filled:.0f} s after start ({len(names)} chapters); "
+                      f"load average {os.getloadavg()[0]:.1f}")
                 for r in asyncio.run(_warm_all(url, names)):
                     if "error" in r:
                         print(f"{r['chapter']:28s} FAILED: {r['error']}")
                         continue
                     lat = r["latencies_s"]
                     print(f"{r['chapter']:28s} first slider {r['first_s']:5.1f} s   slider step -> output "
-                          f"median {percentile(lat, 50):5.2f} s   off-machine requests {len(r['external'])}")
+                          f"median {percentile(lat, 50):5.2f} s   off-machine requests {len(r['external'])}\n"
+                          f"{'':28s} {steps_line(r['steps'])}; HTML {r['steps']['html_bytes'] / 1e3:.0f} kB")
                     time.sleep(2.0)  # let the pool refill before the next chapter
+                print(f"load average at the end {os.getloadavg()[0]:.1f}")
             finally:
                 stop_app(proc)
     return 0

@@ -3,7 +3,8 @@
 Starts the app as ``make app`` does (``bench/app_bench.py``: pre-heated pools of ``--pool`` kernels per
 chapter), waits until the pools are full, then opens ``--sessions`` pages at once across the chapters
 (round robin) and steps their sliders for ``--seconds``. Reports the seconds to each page's first usable
-slider, p50/p95 of slider-step-to-update latency, the resident memory of every kernel while the pages
+slider (and the medians of the steps on the way: page served, front end loaded, kernel connected, widget
+state arriving), p50/p95 of slider-step-to-update latency, the resident memory of every kernel while the pages
 are open (and the server's), and how many of the students' kernels are left 90 s after the tabs close.
 
 Usage: ``python bench/app_load_bench.py [--sessions 10] [--seconds 60] [--pool 2]``. No pass/fail: the
@@ -15,6 +16,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import importlib.util
+import os
 import sys
 import tempfile
 import time
@@ -60,6 +62,7 @@ def main(argv: list[str] | None = None) -> int:
             try:
                 filled = app_bench.wait_for_pools(log_path, len(names) * args.pool)
                 idle = app_bench.kernels(proc)
+                print(f"load average {os.getloadavg()[0]:.1f} before the class")
                 print(f"pools of {args.pool} filled in {filled:.0f} s: {len(idle)} kernels, "
                       f"{sum(r for _, r in idle) / MiB:.0f} MiB in all before any student")
                 t0 = time.perf_counter()
@@ -75,12 +78,15 @@ def main(argv: list[str] | None = None) -> int:
                 if ok:
                     print(f"first usable slider: median {app_bench.percentile(firsts, 50):.1f} s, "
                           f"max {max(firsts):.1f} s")
+                    medians = {k: app_bench.percentile([r["steps"][k] for r in ok], 50) for k in app_bench.STEPS}
+                    print(f"  on the way (medians): {app_bench.steps_line(medians)}")
                     print(f"slider step -> update: {len(lat)} steps, p50 {app_bench.percentile(lat, 50):.2f} s, "
                           f"p95 {app_bench.percentile(lat, 95):.2f} s")
                     print(f"off-machine requests: {sum(len(r['external']) for r in ok)}")
                 print(f"kernels with the pages open: {len(rss)}, resident memory per kernel "
                       f"median {app_bench.percentile(rss, 50) / MiB:.0f} MiB, max {max(rss, default=0) / MiB:.0f} MiB, "
                       f"{sum(rss) / MiB:.0f} MiB in all")
+                print(f"load average {os.getloadavg()[0]:.1f} after the class")
                 time.sleep(90)
                 after = app_bench.kernels(proc)
                 pools = len(names) * args.pool

@@ -12,7 +12,7 @@ import pandas as pd
 from IPython.display import display
 
 from .. import paper
-from ..machine.fea import COARSE_H, custom_model, demagnetization, solve, table_v_quantities
+from ..machine.fea import COARSE_H, clear_cache, custom_model, demagnetization, solve, table_v_quantities
 from ..machine.magnets import catalogue, grade, working_point
 from ..machine.sizing import size_actuator
 from . import style
@@ -165,10 +165,15 @@ def fea_explorer() -> w.Widget:
     image = w.Image(format="png", layout=w.Layout(max_width="100%", width="460px"))
     numbers = w.HTML()
     out = w.Output()
-    state = {"last": None}
+    state = {"last": None, "geometry": None}
 
     def draw(*_):
         def body():
+            # a new geometry needs a new mesh: forget the memoised ones (10–20 MB each, 24 kept), so that a
+            # reader sweeping d3 or the gap keeps one mesh in the kernel, not one per setting tried
+            if state["geometry"] not in (None, (d3.value, gap.value)):
+                clear_cache()
+            state["geometry"] = (d3.value, gap.value)
             fig, table, s = render_fea(at.value, temp.value, d3.value, gap.value, mag.value, initial=state["last"])
             state["last"] = s
             buf = io.BytesIO()

@@ -22,8 +22,9 @@ spec.loader.exec_module(app_bench)
 
 # Opening times are figures of bench/app_bench.py and bench/app_load_bench.py (targets: 3 s warm, 20 s cold with
 # four students on 2 cores), not pass/fail limits here; these bounds only say that a page which has no usable
-# slider by then is broken (four students at once took 158-168 s on this shared machine at a load average of
-# 16-20, with every page's view served; one student from the warm pool 43-50 s).
+# slider by then is broken (four students at once took 126-145 s on this shared machine at a load average of
+# 10-13, with every page's view served, almost all of it their browsers' front ends waiting for a core; one
+# student from the warm pool 18 s).
 COLD_USABLE_S = 300.0   # four students at once
 WARM_USABLE_S = 120.0   # one student, kernel from the pre-heated pool
 FREED_LIMIT_S = 90.0    # a closed tab's kernel

@@ -70,3 +70,15 @@ def test_fea_render_numbers_are_finite():
     fig, table, s = render_fea(3000.0, 20.0)
     plt.close(fig)
     assert "nan" not in table.lower() and math.isfinite(s.lorentz_force())
+
+
+def test_fea_view_keeps_one_mesh_while_the_geometry_changes():
+    """A reader sweeping d3 holds one pole-pitch mesh in the kernel (10–20 MB each), not one per setting."""
+    from suspension.machine.fea import pitch
+
+    view = fea_explorer()
+    sliders = {s.description: s for s in find_sliders(view)}
+    for d3 in (90, 110, 130):
+        sliders["d3 (mm)"].value = d3
+    assert pitch._pitch_mesh.cache_info().currsize == 1
+    plt.close("all")

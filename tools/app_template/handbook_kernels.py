@@ -12,6 +12,12 @@ websocket) is never culled, however long the student reads. Voilà's own ``befor
 (``POST /voila/api/shutdown/<id>``) is refused here with "'_xsrf' argument missing" (the page cannot
 read the cookie), so the culler is what frees closed tabs.
 
+A kernel pre-heats at a lower CPU priority (:attr:`HandbookKernelManager.preheat_niceness`): refilling a
+pool takes several CPU-seconds, and it then yields to the kernels of the students who are moving sliders.
+Once a page has taken the kernel from its pool, the kernel gets the server's priority back (when the page
+connects, or within 1 s; a server that may not lower a niceness, not root and without CAP_SYS_NICE, leaves
+its students' kernels at the lower priority, all alike).
+
 It also logs ``Pre-heated kernel <id> has run <notebook>`` once a pooled kernel has executed its
 notebook (Voilà logs "Kernel pool of … is filled" when the kernels have *started*): the bench and the
 browser tests wait for that line before they open pages "from a warm pool".
@@ -19,11 +25,13 @@ browser tests wait for that line before they open pages "from a warm pool".
 
 from __future__ import annotations
 
+import os
 import time
+from pathlib import Path
 
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
 from tornado.ioloop import PeriodicCallback
-from traitlets import Float
+from traitlets import Float, Int
 
 
 class HandbookKernelManager(AsyncMappingKernelManager):
@@ -37,8 +45,13 @@ class HandbookKernelManager(AsyncMappingKernelManager):
                                "pre-heated kernel is handed out when the page is requested, and the page "
                                "connects only once it has loaded: slow on a loaded machine).")
 
+    preheat_niceness = Int(10, config=True,
+                           help="How much nicer than the server a kernel runs while it pre-heats in a pool (0: "
+                                "the same priority).")
+
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        self._niced: dict[str, bool] = {}   # pre-heating kernel id -> seen ready in its pool
         self._kept_since: dict[str, float] = {}
         self._seen_connected: set[str] = set()
         self._reported_ready: set[str] = set()
@@ -47,6 +60,9 @@ class HandbookKernelManager(AsyncMappingKernelManager):
     async def start_kernel(self, *args, **kwargs):
         kernel_id = await super().start_kernel(*args, **kwargs)
         self._kept_since[kernel_id] = time.monotonic()
+        if (kwargs.get("env") or {}).get("VOILA_PREHEAT") == "True" and self.preheat_niceness > 0:
+            self._renice(kernel_id, self.preheat_niceness)
+            self._niced[kernel_id] = False
         if self._ready_callback is None and hasattr(self, "_pools"):
             self._ready_callback = PeriodicCallback(self._report_ready, 1000)
             self._ready_callback.start()
@@ -68,8 +84,30 @@ class HandbookKernelManager(AsyncMappingKernelManager):
         """Ids of the kernels ready in a pool."""
         return set(self._pooled())
 
+    def _renice(self, kernel_id: str, offset: int) -> None:
+        """Set every thread of the kernel's process ``offset`` nicer than the server (Linux niceness is per
+        thread, and numpy's BLAS threads start before a kernel leaves its pool)."""
+        pid = getattr(getattr(self._kernels.get(kernel_id), "provisioner", None), "pid", None)
+        if pid is None:
+            return
+        value = min(19, os.getpriority(os.PRIO_PROCESS, 0) + offset)
+        tasks = Path(f"/proc/{pid}/task")
+        for tid in ([int(t.name) for t in tasks.iterdir()] if tasks.is_dir() else [pid]):
+            try:
+                os.setpriority(os.PRIO_PROCESS, tid, value)
+            except (PermissionError, ProcessLookupError):
+                pass  # a thread that ended, or no right to lower a niceness: the kernel keeps what it has
+
     def _report_ready(self) -> None:
-        for kernel_id, (notebook, render) in self._pooled().items():
+        pooled = self._pooled()
+        for kernel_id, seen in list(self._niced.items()):
+            if kernel_id in pooled:
+                self._niced[kernel_id] = True
+            elif seen or kernel_id not in self._kernels:   # taken from its pool by a page, or gone
+                del self._niced[kernel_id]
+                if kernel_id in self._kernels:
+                    self._renice(kernel_id, 0)
+        for kernel_id, (notebook, render) in pooled.items():
             if kernel_id not in self._reported_ready and render is not None and render.done():
                 self._reported_ready.add(kernel_id)
                 self.log.info("Pre-heated kernel %s has run %s", kernel_id, notebook)
@@ -78,6 +116,8 @@ class HandbookKernelManager(AsyncMappingKernelManager):
         """A page's websocket connected: from now on the kernel is culled once it has no page left."""
         super().notify_connect(kernel_id)
         self._seen_connected.add(kernel_id)
+        if self._niced.pop(kernel_id, None) is not None:   # a page has it: the server's priority back
+            self._renice(kernel_id, 0)
 
     async def cull_kernel_if_idle(self, kernel_id: str) -> None:
         if kernel_id in self.pooled_kernel_ids():
