@@ -199,8 +199,10 @@ async def _warm_all(url: str, names: list[str]) -> list[dict]:
         for name in names:
             try:
                 out.append(await session(b, url, name, duration_s=3.0))
-            except Exception as err:  # report and go on with the next chapter
+            except Exception as err:  # report and go on with the next chapter (in a new browser if it went)
                 out.append({"chapter": name, "error": str(err).splitlines()[0]})
+                if not b.is_connected():
+                    b = await p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
         await b.close()
     return out
 
