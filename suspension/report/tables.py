@@ -13,12 +13,13 @@ report is a list of rows. The API:
   ``fields`` is a sequence of field names or :class:`Column`\\ s (a name is ``Column(name)``).
 * ``as_json(rows, fields=None, ensure_ascii=True)`` — the rows as a JSON list (indent 1), each row reduced
   to ``fields`` in that order when given (a missing field raises ``ValueError``).
-* ``table(rows, fields, sep="  ", rule="-")`` and ``frame_table(frame, index=True, **to_string)`` — the
+* ``table(rows, fields, sep="  ", rule="-", label_columns=0)`` and ``frame_table(frame, index=True, **to_string)`` — the
   same text as :class:`Table`, an object a notebook shows: its ``text/plain`` is the text table
   (``format_table``, or the frame's ``to_string``: what nbval compares), and in the book's build
   (environment variable :data:`BOOK_OUTPUTS` set) also a ``text/html`` table of the same cells, with
   each cell's column header in ``data-label`` so that the book's style sheet can show each row as a
-  card on a phone instead of a line wider than the screen.
+  card on a phone instead of a line wider than the screen. The explorers' tables of numbers
+  (``suspension.views``) are :meth:`Table.html` of such a table, shown as HTML everywhere.
 """
 
 from __future__ import annotations
@@ -167,11 +168,14 @@ class Table:
 _NUMBER = re.compile(r"[-+−]?(\d[\d ,]*(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*%?|[-+−]?inf|—|–")
 
 
-def table(rows: Sequence[Row], fields: Sequence[str | Column], sep: str = "  ", rule: str = "-") -> Table:
-    """``rows`` as a :class:`Table`: the text of :func:`format_table` and the same cells."""
+def table(rows: Sequence[Row], fields: Sequence[str | Column], sep: str = "  ", rule: str = "-",
+          label_columns: int = 0) -> Table:
+    """``rows`` as a :class:`Table`: the text of :func:`format_table` and the same cells; the first
+    ``label_columns`` fields name their row (each card's title on a phone)."""
     cols = _columns(fields)
     cells = tuple(tuple(c.cell(r) for c in cols) for r in rows)
-    return Table(format_table(rows, cols, sep=sep, rule=rule), tuple(c.title for c in cols), cells)
+    return Table(format_table(rows, cols, sep=sep, rule=rule), tuple(c.title for c in cols), cells,
+                 label_columns=label_columns)
 
 
 class _Cells(HTMLParser):

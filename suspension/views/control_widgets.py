@@ -4,12 +4,11 @@ controller × speed for the static site (no kernel)."""
 
 from __future__ import annotations
 
-import html
-
 import ipywidgets as w
 import matplotlib.pyplot as plt
 from IPython.display import display
 
+from ..report.tables import Column, table
 from ..system.control import CONTROLLERS, controller, evaluate, spectra
 from ..system.control_lqr import LQRWeights
 from ..vehicle.road import iso8608_road
@@ -31,17 +30,19 @@ def _options(name: str, gain: float | None, tyre_scale: float | None, beta: floa
     return {}
 
 
+#: the control explorer's table of numbers, one row per controller (a card on a phone)
+NUMBER_COLUMNS = (Column("controller"), Column("a_w", "a_w (m/s²)", ".3f"),
+                  Column("travel_rms", "travel RMS (mm)", lambda v: f"{1e3 * v:.1f}"),
+                  Column("tyre_load_rms", "tyre load RMS (N)", ".0f"), Column("force_rms", "force RMS (N)", ".0f"),
+                  Column("battery", "battery (W)", ".1f"), Column("limits", "within limits"))
+
+
 def numbers_html(rows: dict[str, dict]) -> str:
-    """Metrics of :func:`suspension.system.control.evaluate` per controller as a small HTML table (units in headers)."""
-    head = ("<tr><th style='text-align:left'>controller</th><th>a_w (m/s²)</th><th>travel RMS (mm)</th>"
-            "<th>tyre load RMS (N)</th><th>force RMS (N)</th><th>battery (W)</th><th>within limits</th></tr>")
-    body = ""
-    for name, m in rows.items():
-        lim = "yes" if m["within_limits"] else f"no: {html.escape(m['limits'])}"
-        body += (f"<tr><td style='text-align:left'>{html.escape(name)}</td><td>{m['a_w']:.3f}</td>"
-                 f"<td>{1e3 * m['travel_rms']:.1f}</td><td>{m['tyre_load_rms']:.0f}</td><td>{m['force_rms']:.0f}</td>"
-                 f"<td>{m['power']['battery']:.1f}</td><td>{lim}</td></tr>")
-    return f"<table class='hb-numbers'>{head}{body}</table>"
+    """Metrics of :func:`suspension.system.control.evaluate` per controller as an HTML table
+    (:class:`suspension.report.tables.Table`, units in the headers; each controller a card on a phone)."""
+    cells = [{**m, "controller": name, "battery": m["power"]["battery"],
+              "limits": "yes" if m["within_limits"] else f"no: {m['limits']}"} for name, m in rows.items()]
+    return table(cells, NUMBER_COLUMNS, label_columns=1).html()
 
 
 def render_controller(name: str = "skyhook", speed_kmh: float = 72.0, road_class: str = "C",

@@ -3,7 +3,6 @@ cooling, an ambient temperature and an ISO 8608 road at a speed — live (kernel
 
 from __future__ import annotations
 
-import html
 import io
 
 import ipywidgets as w
@@ -11,6 +10,7 @@ import matplotlib.pyplot as plt
 
 from ..machine.design import AMBIENT, THERMAL_CONSTRAINTS
 from ..machine.thermal import COOLINGS
+from ..report.tables import Column, table
 from ..system.thermal_duty import (
     ROAD_CLASSES,
     force_at_current_density,
@@ -23,9 +23,12 @@ from . import style
 from .controls import columns, guarded, slider
 from .thermal_plots import COOLING_STYLE, plot_duty
 
-
-def _fmt(v: float, n: int = 0) -> str:
-    return f"{v:.{n}f}"
+#: the duty explorer's table of numbers, one row per operating point (a card on a phone); the
+#: temperatures are blank ("—") where the point has no steady state
+DUTY_COLUMNS = (Column("point", "operating point"), Column("force", "RMS force (N)", ".0f"),
+                Column("j", "J RMS (A/mm²)", ".2f"), Column("loss", "copper loss (W)", ".0f", missing="—"),
+                Column("winding", "winding (°C)", ".0f", missing="—"), Column("hot", "hot spot (°C)", ".0f", missing="—"),
+                Column("magnet", "magnets (°C)", ".0f", missing="—"), Column("within", "within limits"))
 
 
 def render_duty(cooling: str = "natural", road_class: str = "C", ambient: float = AMBIENT, speed_kmh: float = 90.0,
@@ -48,18 +51,18 @@ def render_duty(cooling: str = "natural", road_class: str = "C", ambient: float 
         if steady:
             marks[label] = (d.current_density_rms, d.winding_temperature)
         ok = steady and max(d.constraints[THERMAL_CONSTRAINTS]) <= 0
-        rows.append(f"<tr><td>{html.escape(label)}</td><td>{_fmt(force)}</td><td>{_fmt(d.current_density_rms / 1e6, 2)}</td>"
-                    + (f"<td>{_fmt(d.copper_loss)}</td><td>{_fmt(d.winding_temperature)}</td><td>{_fmt(d.hot_spot)}</td>"
-                       f"<td>{_fmt(d.magnet_temperature)}</td>" if steady else
-                       "<td colspan=4>no steady state (thermal runaway)</td>")
-                    + f"<td>{'yes' if ok else '<b>no</b>'}</td></tr>")
+        row = {"point": label, "force": force, "j": d.current_density_rms / 1e6,
+               "within": "yes" if ok else ("no" if steady else "no: thermal runaway, no steady state")}
+        if steady:
+            row |= {"loss": d.copper_loss, "winding": d.winding_temperature, "hot": d.hot_spot,
+                    "magnet": d.magnet_temperature}
+        rows.append(row)
     plot_duty(curve, cooling, {"insulation": base.insulation_limit, "magnet": base.magnet_limit}, marks, ax)
-    head = ("<table><tr><th>operating point</th><th>RMS force (N)</th><th>J RMS (A/mm²)</th><th>copper loss (W)</th>"
-            "<th>winding (°C)</th><th>hot spot (°C)</th><th>magnets (°C)</th><th>within limits</th></tr>")
+    numbers = table(rows, DUTY_COLUMNS, label_columns=1).html()
     note = (f"<p>Limits: winding mean ≤ {base.winding_limit:.0f} °C and hot spot ≤ "
             f"{base.insulation_limit:.0f} °C (class {base.insulation}), {magnet} magnets ≤ {base.magnet_limit:.0f} °C; ambient "
             f"{ambient:g} °C.</p>")
-    return fig, head + "".join(rows) + "</table>" + note
+    return fig, numbers + note
 
 
 def duty_static() -> w.Widget:

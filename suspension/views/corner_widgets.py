@@ -4,12 +4,11 @@ precomputed explorer for the static site (design × controller on a class C road
 
 from __future__ import annotations
 
-import html
-
 import ipywidgets as w
 import matplotlib.pyplot as plt
 from IPython.display import display
 
+from ..report.tables import table
 from ..system.control import CONTROLLERS
 from ..system.corner import Corner, evaluate_cached
 from ..system.corner_actuator import DESIGNS
@@ -18,15 +17,14 @@ from .corner_plots import plot_power_and_limits
 
 
 def numbers_html(r) -> str:
-    """The corner's key numbers as a small HTML table (units in the headers)."""
+    """The corner's key numbers as an HTML table of one row (:class:`suspension.report.tables.Table`,
+    units in the headers; a card of "header  value" lines on a phone)."""
     cells = [("mass (kg)", f"{r.corner.actuator.mass:.1f}"), ("a_w (m/s²)", f"{r.a_w:.3f}"),
              ("force RMS (N)", f"{r.force_rms:.0f}"), ("K_Φ (N/A)", f"{r.force_constant:.1f}"),
              ("copper (W)", f"{r.copper_loss:.1f}"), ("battery (W)", f"{r.battery_power:.1f}"),
              ("winding (°C)", f"{r.winding_temperature:.0f}"), ("sag 100 kg (mm)", f"{1e3 * r.static_sag:.0f}"),
-             ("within limits", "yes" if r.within_limits else f"no: {html.escape(r.binding)}")]
-    head = "".join(f"<th>{html.escape(k)}</th>" for k, _ in cells)
-    body = "".join(f"<td>{v}</td>" for _, v in cells)
-    return f"<table class='hb-numbers'><tr>{head}</tr><tr>{body}</tr></table>"
+             ("within limits", "yes" if r.within_limits else f"no: {r.binding}")]
+    return table([dict(cells)], [k for k, _ in cells]).html()
 
 
 def render_corner(design: str = "prototype", controller: str = "skyhook", road_class: str = "C",

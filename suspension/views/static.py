@@ -40,7 +40,10 @@ MAX_IMAGES = 60
 
 #: CSS that keeps every slider readout whole (ipywidgets caps a readout at 148 px and lets the flex
 #: row shrink it, which clipped "3000" to "300") and keeps the track usable on a 390 px phone.
-#: Shipped inside the widget, so it applies on the static site, in JupyterLab and in Voilà.
+#: Shipped inside the widget, so it applies on the static site, in JupyterLab and in Voilà. A table of
+#: numbers made by :meth:`suspension.report.tables.Table.html` (class ``hb-table``) is styled by the
+#: book's style sheet instead, which shows each of its rows as a card on a phone, as the chapters'
+#: own tables.
 CSS = """<style>
 .hb-explorer .widget-readout, .hb-control .widget-readout {
   max-width: none !important; min-width: max-content !important; overflow: visible !important;
@@ -51,8 +54,8 @@ CSS = """<style>
 .hb-explorer .widget-label, .hb-control .widget-label { max-width: none; overflow: visible;
   white-space: nowrap; }
 .hb-explorer img { max-width: 100%; height: auto; }
-.hb-explorer .hb-numbers table { border-collapse: collapse; font-size: 0.9em; }
-.hb-explorer .hb-numbers td, .hb-explorer .hb-numbers th { padding: 1px 8px; text-align: right; }
+.hb-explorer .hb-numbers table:not(.hb-table) { border-collapse: collapse; font-size: 0.9em; }
+.hb-explorer .hb-numbers table:not(.hb-table) :is(td, th) { padding: 1px 8px; text-align: right; }
 .hb-explorer .hb-note { font-size: 0.85em; color: #444; line-height: 1.35; }
 .hb-msg { color: #b00; }
 .hb-explorer img.hb-phone-only { display: none !important; }
