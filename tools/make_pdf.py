@@ -165,7 +165,7 @@ ASSEMBLE = """async ([i, liveNote]) => {
   clone.querySelectorAll('img[data-hb-src]').forEach(e => {
     e.setAttribute('src', e.getAttribute('data-hb-src')); e.removeAttribute('data-hb-src'); e.removeAttribute('loading'); });
   clone.querySelectorAll('.headerlink, button, .copybtn, .prev-next-area, .toggle-details__summary .toggle-hidden, '
-    + 'details.hide-input > summary, script, .hb-meta, .hb-scroll-hint, picture > source').forEach(e => e.remove());
+    + 'details.hide > summary, details.hide-input > summary, script, .hb-meta, .hb-scroll-hint, picture > source').forEach(e => e.remove());
   clone.querySelectorAll('.hb-scrolls').forEach(e => e.classList.remove('hb-scrolls'));
   // solutions and other dropdowns: open, as one click opens them on the web
   clone.querySelectorAll('details').forEach(d => d.setAttribute('open', ''));
@@ -173,6 +173,8 @@ ASSEMBLE = """async ([i, liveNote]) => {
   clone.querySelectorAll('.dropdown, .toggle').forEach(e => e.classList.add('hb-print-open'));
   // code of hidden-input cells stays out of the PDF, as on the page
   clone.querySelectorAll('.tag_hide-input .cell_input, .tag_remove-input .cell_input').forEach(e => e.remove());
+  // a hidden cell's fold ("Show code cell source") is not printed, nor the box left empty without its code
+  clone.querySelectorAll('details.hide').forEach(d => { if (!d.querySelector(':scope > :not(summary)')) d.remove(); });
   clone.querySelectorAll('a[href]').forEach(a => {
     const h = a.href;
     if (h.startsWith(location.origin)) { a.removeAttribute('href'); } else { a.setAttribute('href', h); }

@@ -18,7 +18,9 @@ from typing import Any
 import matplotlib as mpl
 import matplotlib.gridspec  # noqa: F401  (mpl.gridspec)
 import matplotlib.pyplot as plt
+import matplotlib.ticker  # noqa: F401  (mpl.ticker)
 import matplotlib.transforms  # noqa: F401  (mpl.transforms)
+import numpy as np
 from cycler import cycler
 from matplotlib.figure import Figure
 from matplotlib.legend import Legend
@@ -231,6 +233,58 @@ def _restore_legends(fig, hidden: list, fig_legends: list) -> None:
         leg.set_visible(True)
 
 
+class _SomeMinorLabels(mpl.ticker.Formatter):
+    """The labels of ``inner`` (a log axis's minor formatter) only at the mantissas ``keep`` (2 of 2×10ⁿ)."""
+
+    def __init__(self, inner, keep: tuple[int, ...]):
+        self.inner, self.keep = inner, keep
+
+    def set_locs(self, locs) -> None:
+        self.inner.set_locs(locs)
+
+    def __call__(self, x, pos=None) -> str:
+        if not x > 0:
+            return ""
+        mantissa = x / 10 ** np.floor(np.log10(x) + 1e-9)
+        return self.inner(x, pos) if any(abs(mantissa - k) < 1e-6 for k in self.keep) else ""
+
+
+def _labels_collide(axis, renderer) -> bool:
+    """Whether two shown tick labels of ``axis`` (major and minor) overlap or nearly touch."""
+    labels = [t for t in axis.get_ticklabels(minor=False) + axis.get_ticklabels(minor=True)
+              if t.get_visible() and t.get_text()]
+    boxes = [t.get_window_extent(renderer) for t in labels]
+    horizontal = axis.axis_name == "x"
+    spans = sorted((b.x0, b.x1) if horizontal else (b.y0, b.y1) for b in boxes)
+    gap = 0.3 * mpl.rcParams["font.size"] * axis.figure.dpi / 72
+    return any(b0 < a1 + gap for (_, a1), (b0, _) in zip(spans, spans[1:]))
+
+
+def _thin_log_ticks(fig, renderer) -> list:
+    """On each log axis of ``fig`` whose tick labels collide (minor labels such as 3×10⁰, 4×10⁰, 6×10⁰
+    on a narrow decade), label fewer minor ticks: at 2, 3 and 5 of each decade, else 2 and 5, else none;
+    returns ``(axis, formatter, default flag)`` to restore."""
+    changed = []
+    for ax in fig.get_axes():
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() != "log" or not axis.get_visible() or not _labels_collide(axis, renderer):
+                continue
+            changed.append((axis, axis.get_minor_formatter(), axis.isDefault_minfmt))
+            for keep in ((2, 3, 5), (2, 5), ()):
+                axis.set_minor_formatter(_SomeMinorLabels(changed[-1][1], keep) if keep else mpl.ticker.NullFormatter())
+                fig.draw_without_rendering()
+                if not _labels_collide(axis, renderer):
+                    break
+    return changed
+
+
+def _restore_ticks(changed: list) -> None:
+    """Undo :func:`_thin_log_ticks`."""
+    for axis, formatter, default in changed:
+        axis.set_minor_formatter(formatter)
+        axis.isDefault_minfmt = default
+
+
 def _phone_bbox(fig, renderer) -> mpl.transforms.Bbox:
     """The tight bounding box (inches, 0.1 in of padding) of ``fig`` cut to its width: text still too
     wide is clipped rather than let widen the image."""
@@ -239,13 +293,25 @@ def _phone_bbox(fig, renderer) -> mpl.transforms.Bbox:
     return mpl.transforms.Bbox([[max(tight.x0 - 0.1, 0.0), tight.y0 - 0.1], [min(tight.x1 + 0.1, width), tight.y1 + 0.1]])
 
 
+def set_phone_figure(fig, draw) -> None:
+    """Have the phone image of ``fig`` drawn by ``draw(width)``, which returns a new figure laid out
+    for that width in inches (a drawing whose labels would collide if the same layout were only made
+    narrower, e.g. a schematic drawn as a column instead of a row). :func:`png_bytes` rasterises that
+    figure as it is, then closes it."""
+    if not callable(draw):
+        raise ValueError(f"draw must be callable (width in inches -> Figure), got {draw!r}")
+    fig._hb_phone_figure = draw
+
+
 def png_bytes(fig, width: float | None = None) -> bytes:
     """``fig`` as a PNG at :data:`DPI`, cropped to its drawn content as the inline backend does; the
     figure is left as it was.
 
-    With ``width`` (the phone image) it is drawn that many inches wide with the same fonts: a row of
+    With ``width`` (the phone image) it is drawn that many inches wide with the same fonts (or by the
+    phone layout :func:`set_phone_figure` gave it): a row of
     panels is stacked into a column (each panel 0.8 of the figure's height), every legend is laid out
-    in one column below its axes, titles and x labels wider than their panel are wrapped, and the
+    in one column below its axes, titles and x labels wider than their panel are wrapped, a log axis
+    whose tick labels would collide labels fewer minor ticks, and the
     crop is cut to the figure's width, so the image is at most ``width`` + 0.2 in wide.
 
     Parameters
@@ -256,12 +322,20 @@ def png_bytes(fig, width: float | None = None) -> bytes:
     """
     if width is not None and not 0 < width < 40:
         raise ValueError(f"width must be between 0 and 40 inches, got {width!r}")
+    draw = getattr(fig, "_hb_phone_figure", None)
+    if width is not None and draw is not None:  # a layout of its own for the phone (set_phone_figure)
+        phone = draw(width)
+        try:
+            return png_bytes(phone)
+        finally:
+            plt.close(phone)
     size = tuple(fig.get_size_inches())
     row = _row_of_panels(fig) if width is not None else None
     specs = [ax.get_subplotspec() for ax in row] if row else []
     buf = io.BytesIO()
     texts: list = []
     hidden: list = []
+    ticks: list = []
     fig_legends = list(fig.legends)
     # constrained layout starts from the axes' current positions: they are put back as well
     positions = [(ax, ax.get_position(original=True).frozen(), ax.get_position().frozen()) for ax in fig.get_axes()]
@@ -283,8 +357,10 @@ def png_bytes(fig, width: float | None = None) -> bytes:
         fig.draw_without_rendering()
         _one_column_legends(fig, renderer, hidden)
         fig.draw_without_rendering()
+        ticks = _thin_log_ticks(fig, renderer)
         fig.savefig(buf, format="png", dpi=DPI, bbox_inches=_phone_bbox(fig, renderer))
     finally:
+        _restore_ticks(ticks)
         _restore_legends(fig, hidden, fig_legends)
         for t, s in texts:
             t.set_text(s)

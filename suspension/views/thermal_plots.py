@@ -18,7 +18,9 @@ COOLING_STYLE = {
 TOPOLOGY_MARKER = {"axial": "o", "radial": "s", "halbach": "D"}
 
 
-def _zigzag(ax, p, q, text=None, color="k"):
+def _zigzag(ax, p, q, text=None, color="k", side=1.0, ha="center", at=0.5):
+    """A resistor drawn from ``p`` to ``q`` (data units), ``text`` beside it at the fraction ``at`` of the
+    way: 0.2 to the left of the direction p -> q (``side`` -1: to its right), aligned ``ha``."""
     p, q = np.asarray(p, float), np.asarray(q, float)
     d = q - p
     n = np.array([-d[1], d[0]]) / (np.hypot(*d) + 1e-12)
@@ -30,15 +32,22 @@ def _zigzag(ax, p, q, text=None, color="k"):
     pts = np.array(pts)
     ax.plot(pts[:, 0], pts[:, 1], color=color, lw=1.3)
     if text:
-        m = p + 0.5 * d + 0.2 * n
-        ax.text(m[0], m[1], text, ha="center", va="center", fontsize=9)
+        m = p + at * d + 0.2 * side * n
+        ax.text(m[0], m[1], text, ha=ha, va="center", fontsize=9)
 
 
-def plot_network(ax=None):
-    """The half-actuator network: parts (mean-temperature nodes) with their T-equivalents, sinks and loss inputs."""
+def plot_network(ax=None, column: bool = False):
+    """The half-actuator network: parts (mean-temperature nodes) with their T-equivalents, sinks and loss inputs.
+
+    Drawn as a row (the parts from the mover out to the side sink, left to right), or with ``column`` as a
+    column (mover at the top), narrow enough for a phone; a row registers the column as its phone image
+    (:func:`style.set_phone_figure`)."""
     if ax is None:
         _, ax = style.figure(size="wide")
     ax.set_axis_off()
+    if column:
+        return _network_column(ax)
+    style.set_phone_figure(ax.figure, _network_phone)
     xs = {"mover": 0.0, "winding": 2.0, "armature": 4.0, "housing": 5.6, "side sink": 7.4}
     y0, ycap = 0.0, 2.2
     for name, x in xs.items():
@@ -66,6 +75,50 @@ def plot_network(ax=None):
                 arrowprops=dict(arrowstyle="->", color="#555555"))
     ax.set_xlim(-0.8, 8.4)
     ax.set_ylim(-2.1, 3.0)
+    ax.set_aspect("equal")
+    return ax
+
+
+def _network_phone(width: float):
+    """The network drawn as a column on a new figure ``width`` inches wide (the phone image)."""
+    fig, ax = style.figure(size=(width, 1.25 * width))
+    _network_column(ax)
+    return fig
+
+
+def _network_column(ax):
+    """:func:`plot_network` as a column: the radial chain down the middle with the parts' names and loss
+    inputs on its left, the resistors' names on its right, the end cap and its paths to the right."""
+    ax.set_axis_off()
+    names = ("mover", "winding", "armature", "housing")
+    ys = {"mover": 0.0, "winding": -2.2, "armature": -4.4, "housing": -6.2}
+    sink = -7.9
+    for name, y in ys.items():
+        ax.add_patch(Circle((0.0, y), 0.18, color="#0072B2" if name == "winding" else "#555555", zorder=3))
+        ax.text(-0.35, y, name, ha="right", va="center")
+    chain = [ys[n] for n in names] + [sink]
+    # the resistors' names sit where the axial paths are furthest from the chain (clear of them)
+    texts = (("clearance (air)", 0.65), ("winding + liner", 0.25), ("armature", 0.5), ("h A (side)", 0.5))
+    for (a, b), (text, at) in zip(zip(chain[:-1], chain[1:]), texts):
+        _zigzag(ax, (0.0, a - 0.18), (0.0, b + (0.18 if b != sink else 0.0)), text, ha="left", at=at)
+    ax.plot([-0.4, 0.4], [sink, sink], color="#009E73", lw=4)
+    ax.text(0.55, sink, "ambient or coolant", ha="left", va="center", color="#009E73")
+    cap = np.array([4.0, -2.2])
+    ax.add_patch(Circle(tuple(cap), 0.18, color="#555555", zorder=3))
+    ax.text(cap[0] + 0.3, cap[1], "end cap", ha="left", va="center")
+    for name in ("mover", "winding", "armature"):
+        p = np.array([0.0, ys[name]])
+        d = (cap - p) / np.hypot(*(cap - p))
+        _zigzag(ax, p + 0.18 * d, cap - 0.18 * d)
+    ax.text(1.3, -0.36, "axial paths", ha="center", va="center", fontsize=9, rotation=-29)
+    _zigzag(ax, (cap[0], cap[1] + 0.18), (cap[0], -0.4), "h A (caps)", side=-1.0, ha="left")
+    ax.plot([cap[0] - 0.4, cap[0] + 0.4], [-0.2, -0.2], color="#009E73", lw=4)
+    ax.text(cap[0], 0.0, "ambient", ha="center", va="bottom", color="#009E73")
+    for name, text, colour in (("winding", "copper loss P(T)", "#0072B2"), ("armature", "iron-loss bound", "#555555")):
+        ax.annotate(text, xy=(-0.2, ys[name] - 0.12), xytext=(-0.35, ys[name] - 0.75), ha="right", va="center",
+                    fontsize=10, color=colour, arrowprops=dict(arrowstyle="->", color=colour))
+    ax.set_xlim(-2.9, 5.6)
+    ax.set_ylim(sink - 0.5, 0.6)
     ax.set_aspect("equal")
     return ax
 

@@ -60,9 +60,15 @@ def _boundaries():
     return plot_boundaries({f"paper Table III case {c}": acc for c, (acc, _) in table_iii_exposures().items()})
 
 
+def _network():
+    from suspension.views.thermal_plots import plot_network
+    return plot_network()
+
+
 FIGURES = {"ch1 transmissibility": _transmissibility, "ch1 run from rest": _run_from_rest,
            "ch1 invariant point": _invariant_point, "ch2 sizing explorer": _sizing_explorer,
-           "ch4 measurement": _measurement, "ch4 rig traces": _rig_traces, "ch5 boundaries": _boundaries}
+           "ch4 measurement": _measurement, "ch4 rig traces": _rig_traces, "ch5 boundaries": _boundaries,
+           "ch6 network": _network}
 
 
 def _figure(drawn):
@@ -141,3 +147,52 @@ def test_blitted_explorer_gets_a_phone_image_and_keeps_its_desktop_pixels(render
     assert np.array_equal(draw()[0], pixels)
     monkeypatch.setenv(BOOK_OUTPUTS, "0")
     assert static._phone_png(pixels) is None
+
+
+def _overlaps(fig) -> list[tuple[str, str]]:
+    """Pairs of texts of ``fig`` (its axes' texts and annotations, without their arrows) whose drawn
+    boxes overlap."""
+    from matplotlib.text import Text
+
+    renderer = fig.canvas.get_renderer()
+    fig.draw_without_rendering()
+    texts = [t for ax in fig.get_axes() for t in ax.texts if t.get_visible() and t.get_text()]
+    boxes = [Text.get_window_extent(t, renderer) for t in texts]
+    return [(texts[i].get_text(), texts[j].get_text()) for i in range(len(texts)) for j in range(i + 1, len(texts))
+            if boxes[i].overlaps(boxes[j])]
+
+
+def test_network_schematic_on_a_phone_is_a_column_whose_labels_stay_apart():
+    """Chapter 6's thermal network drawn as its row only narrower would put its labels on each other; the
+    phone image is the same network drawn as a column, in which no two labels overlap."""
+    from suspension.views.thermal_plots import _network_phone, plot_network
+
+    row = plot_network().figure
+    row.set_size_inches(style.PHONE_WIDTH, row.get_figheight())
+    assert _overlaps(row), "positive control: the row at phone width has overlapping labels"
+    column = _network_phone(style.PHONE_WIDTH)
+    assert _overlaps(column) == []
+    same = lambda ax: {" ".join(t.get_text().split()) for t in ax.texts}  # noqa: E731  (the same labels)
+    assert same(column.axes[0]) == same(plot_network())
+    phone = Image.open(io.BytesIO(style.png_bytes(plot_network().figure, style.PHONE_WIDTH)))
+    assert phone.width <= style.PHONE_MAX_WIDTH * style.DPI
+    plt.close("all")
+
+
+def test_crowded_log_tick_labels_are_thinned_on_the_phone_image_only():
+    """Chapter 1's invariant-point figure at phone width: its log frequency axis labels 3, 4 and 6 Hz on
+    top of each other; the phone image labels fewer minor ticks (at least three labels stay), and the
+    desktop figure keeps its own."""
+    fig = _figure(_invariant_point())
+    ax = fig.get_axes()[0]
+    before = ax.xaxis.get_minor_formatter()
+    fig.set_size_inches(style.PHONE_WIDTH, fig.get_figheight())
+    renderer = fig.canvas.get_renderer()
+    fig.draw_without_rendering()
+    assert style._labels_collide(ax.xaxis, renderer), "positive control: the labels collide at phone width"
+    changed = style._thin_log_ticks(fig, renderer)
+    shown = [t.get_text() for t in ax.xaxis.get_ticklabels() + ax.xaxis.get_ticklabels(minor=True) if t.get_text()]
+    assert not style._labels_collide(ax.xaxis, renderer) and len(shown) >= 3, shown
+    style._restore_ticks(changed)
+    assert ax.xaxis.get_minor_formatter() is before
+    plt.close("all")
