@@ -162,8 +162,9 @@
     document.addEventListener("keydown", esc);
     document.body.appendChild(box);
   }
-  function zoomable(img) {
-    return img.naturalWidth > img.getBoundingClientRect().width * 1.15;
+  function zoomable(img) {  // a shown image drawn at less than its pixels (not a hidden twin of it)
+    const shown = img.getBoundingClientRect().width;
+    return img.offsetParent !== null && shown > 0 && img.naturalWidth > shown * 1.15;
   }
   document.addEventListener("click", (event) => {
     const img = event.target.closest && event.target.closest("article .cell_output img, article figure img");

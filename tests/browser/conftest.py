@@ -132,21 +132,7 @@ def voila_url(tmp_path_factory):
         proc.kill()
 
 
-KNOWN_DEFECTS = {
-    # Issue 24, the explorers' number tables (suspension.views.static .hb-numbers, and the HTML table of
-    # views.cooling_widgets.duty_static) are not yet cards on a phone.
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/06-cooling.html-phone]":
-        "the duty explorer's table of numbers (operating point, RMS force, J, copper loss) runs off a 390 px phone",
-    # Chapter 1's phone images were measured at 7.2-7.7 px in a build that took chapter 1 from the execution
-    # cache, made before legends were laid out in one column for the phone; a fresh execution draws them 400 px
-    # wide (tests/views/test_phone_figures_fit_a_phone_column.py), so a clean build is expected to pass.
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/01-requirements.html-phone]":
-        "chapter 1's figures measured below 9 px at 390 px in a build from a stale execution cache",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/07-control.html-phone]":
-        "the control explorer's table of numbers runs off a 390 px phone",
-    "test_phone.py::test_page_reads_whole_at_390_and_1400_px[notebooks/08-corner.html-phone]":
-        "the corner explorer's two tables of numbers run off a 390 px phone",
-}
+KNOWN_DEFECTS: dict[str, str] = {}
 """Checks that fail today for a stated, open defect: each runs and is reported as xfail with its reason (an
 unexpected pass is reported too), so that it is seen until fixed; remove an entry when its page is fixed."""
 

@@ -57,6 +57,16 @@ OVERFLOW_JS = """() => {
   return {wide, cued: cued.length};
 }"""
 
+#: the elements that show the "Tap the figure" hint (a CSS ::after) inside another that shows it too,
+#: and how many show it
+HINTS_JS = """() => {
+  const hints = [...document.querySelectorAll('article *')]
+    .filter(e => (getComputedStyle(e, '::after').content || '').includes('Tap the figure'));
+  const nested = hints.filter(e => hints.some(h => h !== e && h.contains(e)));
+  return {hints: hints.length, nested: nested.map(e => e.tagName + ' in ' + e.parentElement.className.toString().slice(0, 40)),
+          zoomable: document.querySelectorAll('article img.hb-zoomable').length};
+}"""
+
 MACHINERY_JS = """() => {
   const vis = e => e.offsetParent !== null || e.closest('details');
   const code = [...document.querySelectorAll('article .cell_input')].filter(vis).map(e => e.textContent).join('\\n');
@@ -79,8 +89,8 @@ def _phone(chromium, site_url, path, width="phone"):
 @pytest.mark.parametrize("path", READ)
 def test_page_reads_whole_at_390_and_1400_px(chromium, site_url, path, width):
     """One load per page and width: no equation clipped; on the phone, figures legible without a tap (_figures_legible),
-    outputs and tables that fit (one at most scrolls, with the cue) and no sideways scroll of the page;
-    at 1400 px, no machinery."""
+    outputs and tables that fit (one at most scrolls, with the cue), no sideways scroll of the page and the
+    tap hint once per figure; at 1400 px, no machinery."""
     page = _phone(chromium, site_url, path, width)
     pg = page.page
     try:
@@ -95,6 +105,9 @@ def test_page_reads_whole_at_390_and_1400_px(chromium, site_url, path, width):
             assert pg.evaluate("() => document.documentElement.scrollWidth") <= WIDTHS["phone"][0] + 1
             if path in CHAPTERS:
                 _figures_legible(pg, path)
+            hints = pg.evaluate(HINTS_JS)
+            assert hints["nested"] == [], f"{path}: the tap hint is shown twice for one figure: {hints}"
+            assert hints["hints"] <= hints["zoomable"], f"{path}: more tap hints than figures to tap: {hints}"
         else:
             m = pg.evaluate(MACHINERY_JS)
             assert not m["nbval"], f"{path}: an nbval marker is shown"

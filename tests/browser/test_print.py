@@ -161,6 +161,13 @@ def test_pdf_holds_every_image_the_pages_show(chromium, site_url, pdf):
     assert printed >= shown, f"the PDF holds {printed} images, the pages show {shown}"
 
 
+def test_no_page_machinery_is_printed(pdf_text):
+    """The folds of hidden code cells ("Show code cell source", "Hide code cell source") and the page's
+    buttons are the web page's, not the book's: none of their text is in the PDF."""
+    for text in ("code cell source", "code cell output", "copy to clipboard", "tap the figure"):
+        assert text not in pdf_text, f"the PDF prints {text!r}"
+
+
 def test_nothing_runs_off_the_paper(pdf):
     """No text is drawn beyond the right edge of the printed area (the issue's cut tables and code)."""
     over = []
