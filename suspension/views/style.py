@@ -311,7 +311,8 @@ def png_bytes(fig, width: float | None = None) -> bytes:
     phone layout :func:`set_phone_figure` gave it): a row of
     panels is stacked into a column (each panel 0.8 of the figure's height), every legend is laid out
     in one column below its axes, titles and x labels wider than their panel are wrapped, a log axis
-    whose tick labels would collide labels fewer minor ticks, and the
+    whose tick labels would collide labels fewer minor ticks, a figure of fixed margins is laid out
+    (constrained) for that width, and the
     crop is cut to the figure's width, so the image is at most ``width`` + 0.2 in wide.
 
     Parameters
@@ -336,6 +337,10 @@ def png_bytes(fig, width: float | None = None) -> bytes:
     texts: list = []
     hidden: list = []
     ticks: list = []
+    fixed = width is not None and fig.get_layout_engine() is None
+    # a layout places the figure's titles too: they are put back as well
+    titles = [(t, t.get_position()) for t in (getattr(fig, k, None) for k in ("_suptitle", "_supxlabel", "_supylabel"))
+              if t is not None]
     fig_legends = list(fig.legends)
     # constrained layout starts from the axes' current positions: they are put back as well
     positions = [(ax, ax.get_position(original=True).frozen(), ax.get_position().frozen()) for ax in fig.get_axes()]
@@ -343,6 +348,8 @@ def png_bytes(fig, width: float | None = None) -> bytes:
         if width is None:
             fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
             return buf.getvalue()
+        if fixed:  # margins fixed for the desktop width cut the tick labels at a phone's: lay it out
+            fig.set_layout_engine("constrained")
         if row:
             column = mpl.gridspec.GridSpec(len(row), 1, figure=fig)
             for k, ax in enumerate(row):
@@ -360,6 +367,10 @@ def png_bytes(fig, width: float | None = None) -> bytes:
         ticks = _thin_log_ticks(fig, renderer)
         fig.savefig(buf, format="png", dpi=DPI, bbox_inches=_phone_bbox(fig, renderer))
     finally:
+        if fixed:
+            fig.set_layout_engine("none")
+            for t, xy in titles:
+                t.set_position(xy)
         _restore_ticks(ticks)
         _restore_legends(fig, hidden, fig_legends)
         for t, s in texts:

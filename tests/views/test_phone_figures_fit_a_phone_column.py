@@ -60,6 +60,11 @@ def _boundaries():
     return plot_boundaries({f"paper Table III case {c}": acc for c, (acc, _) in table_iii_exposures().items()})
 
 
+def _corner():
+    from suspension.views.corner_widgets import render_corner
+    return render_corner()[0]
+
+
 def _network():
     from suspension.views.thermal_plots import plot_network
     return plot_network()
@@ -68,7 +73,7 @@ def _network():
 FIGURES = {"ch1 transmissibility": _transmissibility, "ch1 run from rest": _run_from_rest,
            "ch1 invariant point": _invariant_point, "ch2 sizing explorer": _sizing_explorer,
            "ch4 measurement": _measurement, "ch4 rig traces": _rig_traces, "ch5 boundaries": _boundaries,
-           "ch6 network": _network}
+           "ch6 network": _network, "ch8 corner explorer": lambda: _corner()}
 
 
 def _figure(drawn):
@@ -195,4 +200,16 @@ def test_crowded_log_tick_labels_are_thinned_on_the_phone_image_only():
     assert not style._labels_collide(ax.xaxis, renderer) and len(shown) >= 3, shown
     style._restore_ticks(changed)
     assert ax.xaxis.get_minor_formatter() is before
+    plt.close("all")
+
+
+def test_a_figure_of_fixed_margins_is_laid_out_for_the_phone_and_nothing_is_cut_at_its_edge():
+    """Chapter 8's explorer draws with margins fixed for 8 in (a faster rasterisation); at phone width those
+    margins cut its bar labels ("from the road") at the image's left edge. The phone image is laid out
+    for its width: its first and last pixel columns are blank, and the desktop figure keeps its margins."""
+    fig = _corner()
+    positions = [ax.get_position().bounds for ax in fig.get_axes()]
+    phone = np.asarray(Image.open(io.BytesIO(style.png_bytes(fig, style.PHONE_WIDTH))).convert("L"))
+    assert phone[:, :2].min() > 200 and phone[:, -2:].min() > 200, "text or lines cut at the image's edge"
+    assert [ax.get_position().bounds for ax in fig.get_axes()] == positions
     plt.close("all")
