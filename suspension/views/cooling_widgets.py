@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt
 
 from ..machine.design import AMBIENT, THERMAL_CONSTRAINTS
 from ..machine.thermal import COOLINGS
-from ..report.tables import Column, table
+from ..report.tables import Column, book_outputs, table
 from ..system.thermal_duty import (
     ROAD_CLASSES,
     force_at_current_density,
@@ -85,6 +85,8 @@ def duty_explorer() -> w.Widget:
     speed = slider(90, 10, 200, 10, "speed (km/h)")
     j = slider(4.0, 0.5, 20.0, 0.5, "J RMS (A/mm²)", ".1f")
     image = w.Image(format="png", layout=w.Layout(max_width="100%", width="700px"))
+    # the book's page (no kernel) shows the first drawing: on a phone, that one drawn at phone width
+    phone = w.Image(format="png", layout=w.Layout(width="100%", height="auto", display="none"))
     numbers = w.HTML()
     out = w.Output()
 
@@ -94,15 +96,21 @@ def duty_explorer() -> w.Widget:
             buf = io.BytesIO()
             try:
                 fig.savefig(buf, format="png", dpi=style.DPI)
+                small = style.palette_png(style.png_bytes(fig, style.PHONE_WIDTH)) if book_outputs() else None
             finally:
                 plt.close(fig)
             image.value = buf.getvalue()
+            if small is not None:
+                phone.value = small
+                image.add_class("hb-wide-only")
+                phone.add_class("hb-phone-only")
+                phone.layout.display = ""
             numbers.value = table
             image.layout.display = numbers.layout.display = ""
         if not guarded(out, body):
-            image.layout.display = numbers.layout.display = "none"
+            image.layout.display = numbers.layout.display = phone.layout.display = "none"
 
     for x in (cool, road, mag, amb, speed, j):
         x.observe(draw, names="value")
     draw()
-    return w.VBox([columns([cool, road, mag], [amb, speed, j]), out, image, numbers])
+    return w.VBox([columns([cool, road, mag], [amb, speed, j]), out, image, phone, numbers])

@@ -65,3 +65,33 @@ def test_duty_numbers_are_a_card_per_operating_point_and_a_runaway_has_no_temper
     # 20 A/mm² RMS under natural convection has no steady state: no temperature is shown for it
     assert hot["J RMS (A/mm²)"] == "20.00"
     assert hot["winding (°C)"] == hot["magnets (°C)"] == "—" and hot["within limits"].startswith("no: thermal runaway")
+
+
+def test_duty_live_view_carries_a_phone_image_in_the_book_build(monkeypatch):
+    """The book's page shows the live duty view's first drawing without a kernel: in the book's build it
+    carries that drawing at phone width too (shown below 600 px), elsewhere not."""
+    import io
+
+    import ipywidgets as w
+    from PIL import Image
+
+    from suspension.report.tables import BOOK_OUTPUTS
+    from suspension.views import style
+    from suspension.views.cooling_widgets import duty_explorer
+
+    def images(view):
+        todo, out = [view], []
+        while todo:
+            x = todo.pop()
+            if isinstance(x, w.Image) and x.value:
+                out.append(x)
+            todo.extend(getattr(x, "children", ()))
+        return out
+
+    monkeypatch.setenv(BOOK_OUTPUTS, "1")
+    phone = [i for i in images(duty_explorer()) if "hb-phone-only" in i._dom_classes]
+    assert len(phone) == 1
+    assert Image.open(io.BytesIO(phone[0].value)).width <= style.PHONE_MAX_WIDTH * style.DPI
+    monkeypatch.setenv(BOOK_OUTPUTS, "0")
+    assert [i for i in images(duty_explorer()) if "hb-phone-only" in i._dom_classes] == []
+    plt.close("all")
