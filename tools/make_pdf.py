@@ -165,7 +165,8 @@ ASSEMBLE = """async ([i, liveNote]) => {
   clone.querySelectorAll('img[data-hb-src]').forEach(e => {
     e.setAttribute('src', e.getAttribute('data-hb-src')); e.removeAttribute('data-hb-src'); e.removeAttribute('loading'); });
   clone.querySelectorAll('.headerlink, button, .copybtn, .prev-next-area, .toggle-details__summary .toggle-hidden, '
-    + 'details.hide > summary, details.hide-input > summary, script, .hb-meta, .hb-scroll-hint, picture > source').forEach(e => e.remove());
+    + 'details.hide > summary, details.hide-input > summary, script, .hb-meta, .hb-scroll-hint, picture > source')
+    .forEach(e => e.remove());
   clone.querySelectorAll('.hb-scrolls').forEach(e => e.classList.remove('hb-scrolls'));
   // solutions and other dropdowns: open, as one click opens them on the web
   clone.querySelectorAll('details').forEach(d => d.setAttribute('open', ''));
