@@ -32,7 +32,7 @@ def _options(name: str, gain: float | None, tyre_scale: float | None, beta: floa
 
 #: the control explorer's table of numbers, one row per controller (a card on a phone)
 NUMBER_COLUMNS = (Column("controller"), Column("a_w", "a_w (m/s²)", ".3f"),
-                  Column("travel_rms", "travel RMS (mm)", lambda v: f"{1e3 * v:.1f}"),
+                  Column("travel_mm", "travel RMS (mm)", ".1f"),
                   Column("tyre_load_rms", "tyre load RMS (N)", ".0f"), Column("force_rms", "force RMS (N)", ".0f"),
                   Column("battery", "battery (W)", ".1f"), Column("limits", "within limits"))
 
@@ -40,7 +40,7 @@ NUMBER_COLUMNS = (Column("controller"), Column("a_w", "a_w (m/s²)", ".3f"),
 def numbers_html(rows: dict[str, dict]) -> str:
     """Metrics of :func:`suspension.system.control.evaluate` per controller as an HTML table
     (:class:`suspension.report.tables.Table`, units in the headers; each controller a card on a phone)."""
-    cells = [{**m, "controller": name, "battery": m["power"]["battery"],
+    cells = [{**m, "controller": name, "battery": m["power"]["battery"], "travel_mm": 1e3 * m["travel_rms"],
               "limits": "yes" if m["within_limits"] else f"no: {m['limits']}"} for name, m in rows.items()]
     return table(cells, NUMBER_COLUMNS, label_columns=1).html()
 
