@@ -92,14 +92,9 @@ def _texts(fig) -> list[str]:
 
 
 @pytest.mark.parametrize("name", sorted(FIGURES))
-def test_phone_image_fits_a_phone_column_and_leaves_the_desktop_image(name):
-    # a constrained layout starts from the axes' last positions, so a figure may move by a pixel from one
-    # draw to the next: the figure drawn for the desktop, for a phone and for the desktop again is
-    # compared with its twin drawn twice for the desktop
-    fig, twin = _figure(FIGURES[name]()), _figure(FIGURES[name]())
+def test_phone_image_fits_a_phone_column_and_keeps_the_figure_texts(name):
+    fig = _figure(FIGURES[name]())
     assert style.needs_phone_image(fig)
-    style.png_bytes(fig)
-    style.png_bytes(twin)
     texts = _texts(fig)
     legends = [ax.get_legend() for ax in fig.get_axes()] + list(fig.legends)
     phone = Image.open(io.BytesIO(style.png_bytes(fig, style.PHONE_WIDTH)))
@@ -109,6 +104,25 @@ def test_phone_image_fits_a_phone_column_and_leaves_the_desktop_image(name):
     assert 9 / 72 * style.DPI * min(1.0, COLUMN_PX / phone.width) >= 9
     assert _texts(fig) == texts
     assert [ax.get_legend() for ax in fig.get_axes()] + list(fig.legends) == legends
+    plt.close("all")
+
+
+DESKTOP_CHECKED = ("ch1 run from rest", "ch4 rig traces", "ch6 network", "ch8 corner explorer")
+"""One figure per way :func:`style.png_bytes` lays out a phone image — a row of panels restacked with a
+wrapped title, a legend below its axes laid out in one column, a figure's own phone layout, and a figure of
+fixed margins laid out for the phone; a figure legend below a row of panels is
+:func:`test_phone_image_stacks_legends_in_one_column_and_wraps_long_titles`'s."""
+
+
+@pytest.mark.parametrize("name", DESKTOP_CHECKED)
+def test_drawing_the_phone_image_leaves_the_desktop_image(name):
+    # a constrained layout starts from the axes' last positions, so a figure may move by a pixel from one
+    # draw to the next: the figure drawn for the desktop, for a phone and for the desktop again is
+    # compared with its twin drawn twice for the desktop
+    fig, twin = _figure(FIGURES[name]()), _figure(FIGURES[name]())
+    style.png_bytes(fig)
+    style.png_bytes(twin)
+    style.png_bytes(fig, style.PHONE_WIDTH)
     assert style.png_bytes(fig) == style.png_bytes(twin)
     plt.close("all")
 
