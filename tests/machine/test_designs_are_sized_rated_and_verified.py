@@ -238,7 +238,7 @@ def test_duty_view_never_shows_nan(kw):
     fig, html = render_duty(**kw)
     plt.close(fig)
     assert "nan" not in html.lower() and "inf" not in html.lower()
-    assert "<table>" in html
+    assert '<table class="hb-table">' in html   # the book's result table: a card per row on a phone
 
 
 def test_duty_view_refuses_bad_input_with_a_message():
