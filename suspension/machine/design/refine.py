@@ -44,10 +44,11 @@ FORCE_TOLERANCE = 0.005
 MAX_ROUNDS = 10
 """Refine-and-correct rounds before :func:`refine_cooling` gives up (it raises a ``ValueError``)."""
 DEMAG_BAND = 15.0
-"""kA/m: the magnet-temperature cap is moved until the FEA demagnetisation margin lies within ``[0, DEMAG_BAND]``
-(a *design* choice: about 2 K of magnet temperature, 0.1–0.3 kg, at the knee's temperature slope)."""
+"""Band of the FEA demagnetisation margin, kA/m; the magnet-temperature cap is moved until the margin lies within
+``[0, DEMAG_BAND]`` (a *design* choice, about 2 K of magnet temperature or 0.1–0.3 kg at the knee's temperature
+slope)."""
 CAP_RESOLUTION = 1.0
-"""K: the smallest move of the magnet-temperature cap (about 7 kA/m of margin, below the margin's own scatter
+"""Smallest move of the magnet-temperature cap, K (about 7 kA/m of margin, below the margin's own scatter
 between meshes of 4 and 5 mm, 2–45 kA/m on the study's designs); a passing design whose next cap would move
 less is kept (design choice of the search)."""
 DEMAG_MAX_STEP = 40.0
@@ -201,7 +202,7 @@ def refine_cooling(cooling: str | Cooling, topologies=TOPOLOGIES, force: float =
     force (:func:`~.verify.fea_force`) and its demagnetisation margin (:func:`~.verify.demag_margin`). The force
     correction is updated as ``force_scale ← force_scale · F/F_FEA``. When the margin is negative the refinement
     gains a constraint ``T_magnet ≤ cap`` (the magnets' coercivity rises as they cool), and the cap moves by secant
-    and regula falsi on the margin (:func:`_next_cap`, by :data:`CAP_RESOLUTION` at least) until a design within
+    and regula falsi on the margin (``_next_cap``, by :data:`CAP_RESOLUTION` at least) until a design within
     the force tolerance has a margin in ``[0, DEMAG_BAND]`` kA/m, or a non-negative one and a cap that has settled.
     The lightest design that passed both is kept; where none did, the last design within
     the force tolerance (its margin then negative).

@@ -20,14 +20,14 @@ from .parameters import BOUNDS, CONSTRAINT_NAMES
 START_STEP = 0.05
 """First relative step of the pattern search, as a fraction of each bound's span (design choice)."""
 MIN_STEP = 1e-4
-"""Last relative step of the pattern search, as a fraction of each bound's span (design choice: on six topology
+"""Last relative step of the pattern search, as a fraction of each bound's span (a design choice; on six topology
 and cooling pairs the lightest mass found lay within 0.1 % of a search down to 1e-6, with a third fewer
 evaluations)."""
 CAP_NAME = "demagnetisation"
-"""Name of the extra constraint ``T_magnet ≤ magnet_cap`` a search may carry: the cap stands for the FEA
+"""Name of the extra constraint ``T_magnet ≤ magnet_cap`` a search may carry; the cap stands for the FEA
 demagnetisation limit (:func:`~.refine.refine_cooling`)."""
 ACTIVE = 1e-3
-"""A constraint within this of zero binds (normalised as the constraints are: 0.1 K for the thermal ones)."""
+"""A constraint within this of zero binds (normalised as the constraints are, so 0.1 K for the thermal ones)."""
 
 
 def admissible(b: DesignBatch, magnet_cap: float | None = None) -> np.ndarray:
