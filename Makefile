@@ -118,9 +118,12 @@ test-book: setup
 	CHROMIUM=$(CHROMIUM) $(PY) tools/make_pdf.py --site _build/html
 
 # Debian's chromium driven by Playwright (never a downloaded browser): every page offline, and Voilà live
-# (two workers, a file each at a time: the classroom-app and hub files start their own servers)
+# The pages on two workers; then the classroom app and the hub alone, as a class would meet them (beside the page
+# checks, on 2 cores, a pre-heating kernel's execution was seen to stall in Voilà's executor)
+APP_TESTS := tests/browser/test_app.py tests/browser/test_hub.py
 test-browser: setup
-	$(PY) -m pytest tests/browser -q $(XDIST) $(NO_NBVAL)
+	$(PY) -m pytest tests/browser -q $(XDIST) $(NO_NBVAL) $(addprefix --ignore=,$(APP_TESTS))
+	$(PY) -m pytest $(APP_TESTS) -q $(NO_NBVAL)
 
 test: test-units test-book test-browser
 
